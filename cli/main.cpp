@@ -1,0 +1,112 @@
+// The `rivulet` executable: common options, subcommand dispatch, error reporting
+// ("rivulet ERROR: ..." on stderr, then the command line, exit 1), --version.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <oneapi/tbb/global_control.h>
+
+#include "cli/command.h"
+#include "rivulet/comp/library_versions.h"
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/error.h"
+#include "rivulet/core/version.h"
+
+namespace rivulet::cli {
+
+std::vector<std::pair<std::string, CommandSetup>>& registered_commands() {
+  static std::vector<std::pair<std::string, CommandSetup>> commands;
+  return commands;
+}
+
+int register_command(const std::string& name, CommandSetup setup) {
+  registered_commands().emplace_back(name, std::move(setup));
+  return static_cast<int>(registered_commands().size());
+}
+
+void write_json_summary(const CommonOptions& common, const nlohmann::json& summary) {
+  if (common.json_path.empty()) return;
+  core::write_file_atomically(common.json_path, summary.dump(2) + "\n");
+}
+
+namespace {
+
+std::string version_text() {
+  std::string text = fmt::format("rivulet {}\n", version());
+  for (const auto& [name, ver] : comp::library_versions()) {
+    text += fmt::format("  {:<12} {}\n", name, ver);
+  }
+  return text;
+}
+
+std::string join_args(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) {
+    if (i) s += ' ';
+    s += argv[i];
+  }
+  return s;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  CLI::App app{"rivulet: water on glass for film pipelines (simulate, write AOVs/VDBs, composite)",
+               "rivulet"};
+  app.require_subcommand(0, 1);
+  app.fallthrough();
+  CommonOptions common;
+  common.command_line = join_args(argc, argv);
+  app.set_version_flag("--version", [] { return version_text(); }, "Print the version of rivulet "
+                                                                  "and of the libraries it links");
+  app.add_flag("-v,--verbose", common.verbosity, "More messages (repeat for more)");
+  app.add_flag("-q,--quiet", common.quiet, "No progress and no summary");
+  app.add_option("--threads", common.threads, "Worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--json", common.json_path, "Write a machine-readable summary to FILE");
+
+  auto& commands = registered_commands();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& entry : commands) entry.second(app, common);
+
+  std::unique_ptr<tbb::global_control> threads;
+  app.parse_complete_callback([&] {
+    if (common.threads > 0) {
+      threads = std::make_unique<tbb::global_control>(
+          tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(common.threads));
+    }
+  });
+
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) {
+      std::cout << app.help();
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rivulet ERROR: " << e.what() << "\n";
+    std::cerr << "usage: rivulet [OPTIONS] COMMAND [ARGS]  (rivulet --help lists the commands)\n";
+    return e.get_exit_code() == 0 ? 2 : e.get_exit_code();
+  } catch (const Error& e) {
+    std::cerr << "rivulet ERROR: " << e.what() << "\n  command: " << common.command_line << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "rivulet ERROR: out of memory\n  command: " << common.command_line << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "rivulet ERROR: " << e.what() << "\n  command: " << common.command_line << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace rivulet::cli
+
+int main(int argc, char** argv) { return rivulet::cli::run(argc, argv); }
