@@ -1,7 +1,8 @@
-# The `rivulet` executable: main.cpp plus one file per command.
+#The `rivulet` executable : main.cpp plus one file per command.
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-add_executable(rivulet ${sources})
-target_include_directories(rivulet PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(rivulet PRIVATE rivulet::comp CLI11::CLI11 rivulet::warnings)
-set_target_properties(rivulet PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
-install(TARGETS rivulet RUNTIME DESTINATION bin)
+    add_executable(rivulet ${sources})
+        target_include_directories(rivulet PRIVATE "${PROJECT_SOURCE_DIR}")
+            target_link_libraries(rivulet PRIVATE rivulet::comp CLI11::CLI11 rivulet::warnings)
+                set_target_properties(rivulet PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                      "${PROJECT_BINARY_DIR}/bin")
+                    install(TARGETS rivulet RUNTIME DESTINATION bin)

@@ -15,10 +15,10 @@ namespace rivulet::cli {
 
 /// Options every command has.
 struct CommonOptions {
-  int verbosity = 0;      ///< -v (repeatable)
-  bool quiet = false;     ///< -q: no progress, no summary
-  int threads = 0;        ///< --threads N (0: all cores)
-  std::string json_path;  ///< --json FILE: machine-readable summary
+  int verbosity = 0;         ///< -v (repeatable)
+  bool quiet = false;        ///< -q: no progress, no summary
+  int threads = 0;           ///< --threads N (0: all cores)
+  std::string json_path;     ///< --json FILE: machine-readable summary
   std::string command_line;  ///< the whole command line, for output metadata
 };
 
@@ -36,5 +36,6 @@ void write_json_summary(const CommonOptions& common, const nlohmann::json& summa
 
 }  // namespace rivulet::cli
 
-#define RIVULET_COMMAND(name, setup) \
-  static const int rivulet_command_registered_##setup = ::rivulet::cli::register_command(name, setup)
+#define RIVULET_COMMAND(name, setup)                    \
+  static const int rivulet_command_registered_##setup = \
+      ::rivulet::cli::register_command(name, setup)

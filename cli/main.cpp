@@ -58,8 +58,10 @@ int run(int argc, char** argv) {
   app.fallthrough();
   CommonOptions common;
   common.command_line = join_args(argc, argv);
-  app.set_version_flag("--version", [] { return version_text(); }, "Print the version of rivulet "
-                                                                  "and of the libraries it links");
+  app.set_version_flag(
+      "--version", [] { return version_text(); },
+      "Print the version of rivulet "
+      "and of the libraries it links");
   app.add_flag("-v,--verbose", common.verbosity, "More messages (repeat for more)");
   app.add_flag("-q,--quiet", common.quiet, "No progress and no summary");
   app.add_option("--threads", common.threads, "Worker threads (0: all cores)")
@@ -74,8 +76,8 @@ int run(int argc, char** argv) {
   std::unique_ptr<tbb::global_control> threads;
   app.parse_complete_callback([&] {
     if (common.threads > 0) {
-      threads = std::make_unique<tbb::global_control>(
-          tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(common.threads));
+      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      static_cast<std::size_t>(common.threads));
     }
   });
 
@@ -109,4 +111,6 @@ int run(int argc, char** argv) {
 
 }  // namespace rivulet::cli
 
-int main(int argc, char** argv) { return rivulet::cli::run(argc, argv); }
+int main(int argc, char** argv) {
+  return rivulet::cli::run(argc, argv);
+}

@@ -7,8 +7,8 @@
 #include <OpenImageIO/imageio.h>
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
-#include <openvdb/version.h>
 #include <oneapi/tbb/version.h>
+#include <openvdb/version.h>
 
 namespace rivulet::comp {
 

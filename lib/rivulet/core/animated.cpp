@@ -11,9 +11,10 @@ Animated::Animated(std::vector<std::pair<double, double>> keys) : keys_(std::mov
   if (keys_.empty()) throw ValueError("an animated value needs at least one [frame, value] key");
   for (std::size_t k = 1; k < keys_.size(); ++k) {
     if (!(keys_[k].first > keys_[k - 1].first)) {
-      throw ValueError(fmt::format("animated keys must have increasing frames, but frame {} "
-                                   "follows frame {}",
-                                   keys_[k].first, keys_[k - 1].first));
+      throw ValueError(
+          fmt::format("animated keys must have increasing frames, but frame {} "
+                      "follows frame {}",
+                      keys_[k].first, keys_[k - 1].first));
     }
   }
 }

@@ -72,8 +72,8 @@ enum class ValueKind { Number, Integer, Bool, String, Vec2, Animated, AnimatedVe
 struct KeySpec {
   std::string key;  ///< dotted, e.g. "pane.tilt_deg"; for list items see Schema::add_list
   ValueKind kind = ValueKind::Number;
-  YAML::Node default_value;       ///< null: the key is optional with no value
-  double min = -1e300;            ///< inclusive range for numbers (and each animated key value)
+  YAML::Node default_value;  ///< null: the key is optional with no value
+  double min = -1e300;       ///< inclusive range for numbers (and each animated key value)
   double max = 1e300;
   std::vector<std::string> choices;  ///< allowed strings for String keys (empty: any)
   std::string help;                  ///< one line, for docs and --help

@@ -4,5 +4,7 @@
 
 namespace rivulet {
 /// "0.1.0" (from CMake's project version).
-inline const char* version() { return RIVULET_VERSION; }
+inline const char* version() {
+  return RIVULET_VERSION;
+}
 }  // namespace rivulet

@@ -8,14 +8,14 @@
 namespace rivulet::sim {
 
 struct Droplet {
-  std::uint64_t id = 0;          ///< stable for the drop's life; merges keep the larger's id
-  double x_m = 0, y_m = 0;       ///< centre of the contact disc on the pane
+  std::uint64_t id = 0;           ///< stable for the drop's life; merges keep the larger's id
+  double x_m = 0, y_m = 0;        ///< centre of the contact disc on the pane
   double vx_m_s = 0, vy_m_s = 0;  ///< velocity in the pane plane
-  double volume_m3 = 0;          ///< liquid volume (mass = rho_water * volume)
-  double contact_angle_rad = 0;  ///< the angle its cap currently has (sets a and h from volume)
-  double age_s = 0;              ///< time since it was emitted
-  double off_pane_s = 0;         ///< time spent outside the pane (retired after a lifetime)
-  bool moving = false;           ///< pinned (false) or sliding (true): hysteresis state
+  double volume_m3 = 0;           ///< liquid volume (mass = rho_water * volume)
+  double contact_angle_rad = 0;   ///< the angle its cap currently has (sets a and h from volume)
+  double age_s = 0;               ///< time since it was emitted
+  double off_pane_s = 0;          ///< time spent outside the pane (retired after a lifetime)
+  bool moving = false;            ///< pinned (false) or sliding (true): hysteresis state
 };
 
 }  // namespace rivulet::sim

@@ -18,7 +18,10 @@ struct SurfaceGrid {
 
   SurfaceGrid() = default;
   SurfaceGrid(int cols_, int rows_, double width, double height, double affinity0 = 1.0)
-      : cols(cols_), rows(rows_), width_m(width), height_m(height),
+      : cols(cols_),
+        rows(rows_),
+        width_m(width),
+        height_m(height),
         film_m(static_cast<std::size_t>(cols_) * rows_, 0.0),
         affinity(static_cast<std::size_t>(cols_) * rows_, affinity0) {}
 
