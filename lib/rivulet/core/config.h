@@ -54,6 +54,8 @@ class Config {
   const YAML::Node& root() const { return root_; }
   /// Location of the value at a dotted key, or {} if unknown.
   SourceLocation location(const std::string& key) const;
+  /// Location of the key itself (where an unknown key is reported), or location(key).
+  SourceLocation key_location(const std::string& key) const;
 
   /// The folders searched for presets: $RIVULET_PRESETS, the source tree's config/presets,
   /// the installed share/rivulet/config/presets.
@@ -62,6 +64,7 @@ class Config {
  private:
   YAML::Node root_;
   std::map<std::string, SourceLocation> locations_;
+  std::map<std::string, SourceLocation> key_locations_;
   friend class ConfigLoader;
 };
 
@@ -112,6 +115,7 @@ class Schema {
   const Schema* item_schema(const std::string& list_key) const;
 
  private:
+  Schema& add(KeySpec spec);
   std::vector<KeySpec> keys_;
   std::map<std::string, Schema> items_;
 };
