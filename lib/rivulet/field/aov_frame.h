@@ -1,0 +1,69 @@
+/// @file aov_frame.h
+/// @brief The per-frame AOVs of DESIGN.md "Per-frame outputs" as plain float planes, and the
+/// rasteriser that derives them all from one HeightField (so mask, thickness and normals agree).
+/// Conventions (docs/aov-spec.md): row 0 is the top of the pane; normals are world-space unit
+/// vectors pointing from water to air, (0, 0, +1) on flat near-side water and (0, 0, -1) on the far
+/// side, and the same flat normal where there is no water; mass is the thesis's Dmass map (10.2,
+/// Algorithm 7): the mass of the drop covering the pixel; forward is the motion to the next frame
+/// in pixels, v up (Nuke's convention).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "rivulet/field/height_field.h"
+#include "rivulet/field/raster_spec.h"
+
+namespace rivulet::field {
+
+/// Which glass face carries the water (DESIGN.md "Units and coordinates", `pane.drops_side`).
+enum class DropsFace { Far, Near };
+
+/// The AOV channels, in file order.
+enum class AovChannel {
+  Mask,
+  Thickness,
+  NormalX,
+  NormalY,
+  NormalZ,
+  Wetness,
+  Mass,
+  Affinity,
+  ForwardU,
+  ForwardV,
+};
+inline constexpr std::size_t kAovChannelCount = 10;
+/// Nuke-style channel names ("mask.Y", "N.X", "forward.u", ...), indexed by AovChannel.
+inline constexpr std::array<const char*, kAovChannelCount> kAovChannelNames = {
+    "mask.Y",    "thickness.Y", "N.X",        "N.Y",       "N.Z",
+    "wetness.Y", "mass.Y",      "affinity.Y", "forward.u", "forward.v"};
+
+struct AovFrame {
+  int width = 0, height = 0;
+  std::array<std::vector<float>, kAovChannelCount> planes;  ///< width*height each, row 0 = top
+
+  void resize(int w, int h);
+  std::vector<float>& plane(AovChannel c) { return planes[static_cast<std::size_t>(c)]; }
+  const std::vector<float>& plane(AovChannel c) const {
+    return planes[static_cast<std::size_t>(c)];
+  }
+  float at(AovChannel c, int i, int j) const {
+    return plane(c)[static_cast<std::size_t>(j) * width + i];
+  }
+};
+
+struct AovOptions {
+  DropsFace face = DropsFace::Far;
+  double fps = 24;                     ///< frames per second (forward vectors)
+  double mask_edge_px = 1.5;           ///< mask ramps 0 -> 1 over this distance inside a rim
+  double wetness_reference_m = 10e-6;  ///< film thickness that reads as wetness 1
+  double water_density_kg_m3 = 998.2;  ///< mass = density * volume (water at 20 C)
+};
+
+/// Rasterises every AOV of one frame (parallel over rows). `grid` supplies affinity (1 where
+/// null); the film comes through `field`.
+AovFrame rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
+                        const RasterSpec& raster, const AovOptions& options);
+
+}  // namespace rivulet::field
