@@ -1,0 +1,285 @@
+// One frame of the comp in the working space (DESIGN.md "Compositing" steps 4-8). See
+// compositor.h.
+#include "rivulet/comp/compositor.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_reduce.h>
+
+#include "rivulet/comp/defocus.h"
+#include "rivulet/comp/fbm_noise.h"
+#include "rivulet/comp/mip_pyramid.h"
+
+namespace rivulet::comp {
+
+namespace {
+
+constexpr int kBandRows = 16;
+constexpr double kFilmNoiseCellM = 0.01;
+constexpr double kMaxFootprintPx = 512;
+constexpr float kFogScatter = 0.5f;
+
+struct TexelBox {
+  int i0 = 1 << 30, j0 = 1 << 30, i1 = -1, j1 = -1;
+  void add(const TexelBox& o) {
+    i0 = std::min(i0, o.i0);
+    j0 = std::min(j0, o.j0);
+    i1 = std::max(i1, o.i1);
+    j1 = std::max(j1, o.j1);
+  }
+};
+
+// Lateral shift of a ray through the glass at the frame corner, in pixels.
+double glass_shift_px(const PaneGeometry& g) {
+  const Vec3 d = g.ray_direction(0, 0);
+  const double sin_air = std::sqrt(d.x * d.x + d.y * d.y);
+  const double sin_glass = sin_air / kIorGlass;
+  const double tan_glass = sin_glass / std::sqrt(1 - sin_glass * sin_glass);
+  const Vec2 a = g.pixel_to_pane(0, 0), b = g.pixel_to_pane(1, 1);
+  const double px_m = std::min(std::abs(b.x - a.x), std::abs(b.y - a.y));
+  return g.glass().thickness_m * tan_glass / px_m;
+}
+
+inline float finite_or_zero(float v) {
+  return std::isfinite(v) ? v : 0.0f;
+}
+
+std::array<float, 4> plate_mean(const ImageRgba& plate) {
+  const int h = plate.data.height(), w = plate.data.width();
+  std::vector<std::array<double, 4>> rows(static_cast<std::size_t>(std::max(0, h)));
+  tbb::parallel_for(0, h, [&](int j) {
+    std::array<double, 4> s{0, 0, 0, 0};
+    const float* p = plate.rgba.data() + static_cast<std::size_t>(j) * w * 4;
+    for (int i = 0; i < w * 4; ++i) s[static_cast<std::size_t>(i % 4)] += p[i];
+    rows[static_cast<std::size_t>(j)] = s;
+  });
+  std::array<double, 4> total{0, 0, 0, 0};
+  for (const auto& r : rows) {
+    for (int k = 0; k < 4; ++k) total[k] += r[k];
+  }
+  const double n = std::max(1.0, static_cast<double>(w) * h);
+  return {static_cast<float>(total[0] / n), static_cast<float>(total[1] / n),
+          static_cast<float>(total[2] / n), static_cast<float>(total[3] / n)};
+}
+
+}  // namespace
+
+PixelWindow wet_window(const WaterField& water, const PaneGeometry& geometry,
+                       const PixelWindow& display, double margin_px) {
+  const TexelBox box = tbb::parallel_reduce(
+      tbb::blocked_range<int>(0, water.height()), TexelBox{},
+      [&](const tbb::blocked_range<int>& r, TexelBox b) {
+        for (int j = r.begin(); j < r.end(); ++j) {
+          for (int i = 0; i < water.width(); ++i) {
+            const WaterTexel& t = water.at(i, j);
+            if (t.coverage > 0 || t.wetness > 0) {
+              b.add({i, j, i, j});
+            }
+          }
+        }
+        return b;
+      },
+      [](TexelBox a, const TexelBox& b) {
+        a.add(b);
+        return a;
+      });
+  if (box.i1 < 0) return {};
+  const double tw = water.pane_width_m() / water.width();
+  const double th = water.pane_height_m() / water.height();
+  const Vec2 tl = geometry.pane_to_pixel(box.i0 * tw, water.pane_height_m() - box.j0 * th);
+  const Vec2 br =
+      geometry.pane_to_pixel((box.i1 + 1) * tw, water.pane_height_m() - (box.j1 + 1) * th);
+  PixelWindow w{static_cast<int>(std::floor(std::min(tl.x, br.x) - margin_px)) + display.x0,
+                static_cast<int>(std::floor(std::min(tl.y, br.y) - margin_px)) + display.y0,
+                static_cast<int>(std::ceil(std::max(tl.x, br.x) + margin_px)) + display.x0,
+                static_cast<int>(std::ceil(std::max(tl.y, br.y) + margin_px)) + display.y0};
+  return w.intersected(display);
+}
+
+CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
+                           const PaneGeometry& geometry, const DropOptics& optics,
+                           const LookSettings& look, const LayerSet& layers) {
+  CompResult result;
+  const PixelWindow& disp = plate.display;
+  double coc = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
+  if (coc < 1.0) coc = 0.0;
+  result.coc_px = coc;
+  const double margin = glass_shift_px(geometry) + 2.0 + coc;
+  const PixelWindow wet = wet_window(water, geometry, disp, margin);
+  const bool fog = look.fog > 0;
+  PixelWindow out_win = plate.data.united(wet);
+  if (fog) out_win = out_win.united(disp);
+  const PixelWindow shade_win = fog ? disp : wet;  // pixels that take the general path
+  result.beauty = ImageRgba(disp, out_win);
+  const bool defocus = coc > 0 && !wet.empty();
+  ImageRgba drops_buf;
+  if (layers.drops || defocus) drops_buf = ImageRgba(disp, out_win);
+  if (layers.trails) result.trails = ImageRgba(disp, out_win);
+  if (layers.stmap)
+    result.stmap.assign(static_cast<std::size_t>(out_win.width()) * out_win.height() * 2, 0.0f);
+
+  std::unique_ptr<MipPyramid> mip;
+  std::array<float, 4> mean{0, 0, 0, 0};
+  if (!shade_win.empty()) mip = std::make_unique<MipPyramid>(plate);
+  if (fog) mean = plate_mean(plate);
+  const double fog_blur_px = disp.width() / 48.0;
+  const float env[3] = {look.environment_rgb[0], look.environment_rgb[1], look.environment_rgb[2]};
+  const double inv_w = 1.0 / disp.width(), inv_h = 1.0 / disp.height();
+  std::atomic<long> wet_pixels{0};
+
+  const int bands = (out_win.height() + kBandRows - 1) / kBandRows;
+  tbb::parallel_for(0, bands, [&](int band) {
+    const int y0 = out_win.y0 + band * kBandRows;
+    const int y1 = std::min(out_win.y1, y0 + kBandRows - 1);
+    // Trace rows y0-1 .. y1+1 over the wet columns (+1 each side) for footprints.
+    const int tx0 = wet.x0 - 1, tx1 = wet.x1 + 1, ty0 = y0 - 1, ty1 = y1 + 1;
+    const int tw = wet.empty() ? 0 : tx1 - tx0 + 1;
+    std::vector<DropSample> traced;
+    if (!wet.empty() && !(y1 < wet.y0 - 1 || y0 > wet.y1 + 1)) {
+      traced.resize(static_cast<std::size_t>(tw) * (ty1 - ty0 + 1));
+      for (int y = ty0; y <= ty1; ++y) {
+        for (int x = tx0; x <= tx1; ++x) {
+          DropSample& s = traced[static_cast<std::size_t>(y - ty0) * tw + (x - tx0)];
+          if (wet.contains(x, y)) {
+            s = optics.trace(x - disp.x0 + 0.5, y - disp.y0 + 0.5);
+          } else {
+            s.sample_px = Vec2(x - disp.x0 + 0.5, y - disp.y0 + 0.5);
+          }
+        }
+      }
+    }
+    auto trace_at = [&](int x, int y) -> const DropSample& {
+      return traced[static_cast<std::size_t>(y - ty0) * tw + (x - tx0)];
+    };
+    long band_wet = 0;
+    static const float kZero[4] = {0, 0, 0, 0};
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = out_win.x0; x <= out_win.x1; ++x) {
+        const float* base = plate.data.contains(x, y) ? plate.at(x, y) : kZero;
+        float* out = result.beauty.at(x, y);
+        const double px = x - disp.x0 + 0.5, py = y - disp.y0 + 0.5;
+        float* st = layers.stmap ? result.stmap.data() +
+                                       (static_cast<std::size_t>(y - out_win.y0) * out_win.width() +
+                                        (x - out_win.x0)) *
+                                           2
+                                 : nullptr;
+        if (st) {
+          st[0] = static_cast<float>(px * inv_w);
+          st[1] = static_cast<float>(1.0 - py * inv_h);
+        }
+        if (!shade_win.contains(x, y)) {
+          std::copy(base, base + 4, out);
+          continue;
+        }
+        const bool traced_here = wet.contains(x, y) && !traced.empty();
+        DropSample none;
+        none.sample_px = Vec2(px, py);
+        const DropSample& s = traced_here ? trace_at(x, y) : none;
+        const WaterTexel& w = s.water;
+        // Background: the plate through the wet film and the fog.
+        std::array<float, 4> bg{base[0], base[1], base[2], base[3]};
+        Vec2 film_px(px, py);
+        if (w.wetness > 0 && (look.film_blur_px > 0 || look.film_distort_px > 0)) {
+          const Vec2 pane = geometry.pixel_to_pane(px, py);
+          const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
+          film_px += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
+          bg = mip->filtered(film_px.x + disp.x0, film_px.y + disp.y0,
+                             1.0 + look.film_blur_px * w.wetness);
+        }
+        if (fog) {
+          const float f =
+              static_cast<float>(look.fog) * (1.0f - std::min(1.0f, w.coverage + w.wetness));
+          if (f > 0) {
+            const Rgba haze = mip->filtered(x + 0.5, y + 0.5, fog_blur_px);
+            for (int k = 0; k < 4; ++k) {
+              const float fc = haze[k] * (1 - kFogScatter) + mean[k] * kFogScatter;
+              bg[k] = bg[k] * (1 - f) + fc * f;
+            }
+          }
+        }
+        if (st) {
+          st[0] = static_cast<float>(film_px.x * inv_w);
+          st[1] = static_cast<float>(1.0 - film_px.y * inv_h);
+        }
+        const float a = w.coverage;
+        if (!(a > 0)) {
+          std::copy(bg.begin(), bg.end(), out);
+          if (defocus) std::fill(drops_buf.at(x, y), drops_buf.at(x, y) + 4, 0.0f);
+          continue;
+        }
+        ++band_wet;
+        // The drop: the plate where the ray lands, filtered over the footprint of the pixel.
+        double fp = 1.0;
+        for (const auto& [dx, dy] :
+             {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+          const DropSample& nb = trace_at(x + dx, y + dy);
+          if (nb.wet) {
+            fp = std::max(fp, std::max(std::abs(nb.sample_px.x - s.sample_px.x),
+                                       std::abs(nb.sample_px.y - s.sample_px.y)));
+          }
+        }
+        fp = std::min(fp, kMaxFootprintPx);
+        const Rgba seen = s.transmittance > 0
+                              ? mip->filtered(s.sample_px.x + disp.x0, s.sample_px.y + disp.y0, fp)
+                              : Rgba{0, 0, 0, base[3]};
+        float c[4];
+        for (int k = 0; k < 3; ++k) {
+          float tint = 1.0f;
+          if (look.tint)
+            tint = std::pow((*look.tint)[static_cast<std::size_t>(k)], s.thickness_m * 1e3f);
+          c[k] = finite_or_zero(seen[k] * s.transmittance * tint + s.reflectance * env[k] +
+                                s.highlight * static_cast<float>(look.highlight_intensity));
+        }
+        c[3] = finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]);
+        if (st && a >= 0.5f) {
+          st[0] = static_cast<float>(s.sample_px.x * inv_w);
+          st[1] = static_cast<float>(1.0 - s.sample_px.y * inv_h);
+        }
+        if (defocus) {
+          float* d = drops_buf.at(x, y);
+          for (int k = 0; k < 3; ++k) d[k] = a * c[k];
+          d[3] = a;
+          // Keep the drop's own alpha for the beauty: stored with the background below.
+          for (int k = 0; k < 4; ++k) out[k] = bg[k];
+          out[3] = bg[3] * (1 - a) + a * c[3];
+        } else {
+          for (int k = 0; k < 4; ++k) out[k] = a * c[k] + (1 - a) * bg[k];
+          if (layers.drops) {
+            float* d = drops_buf.at(x, y);
+            for (int k = 0; k < 3; ++k) d[k] = a * c[k];
+            d[3] = a;
+          }
+        }
+        if (layers.trails) {
+          float* t = result.trails.at(x, y);
+          const float ta = a * w.trail;
+          for (int k = 0; k < 3; ++k) t[k] = ta * c[k];
+          t[3] = ta;
+        }
+      }
+    }
+    wet_pixels += band_wet;
+  });
+  result.wet_pixels = wet_pixels.load();
+
+  if (defocus) {
+    defocus_blur(drops_buf, coc);
+    if (layers.trails) defocus_blur(result.trails, coc);
+    tbb::parallel_for(out_win.y0, out_win.y1 + 1, [&](int y) {
+      for (int x = out_win.x0; x <= out_win.x1; ++x) {
+        const float* d = drops_buf.at(x, y);
+        float* out = result.beauty.at(x, y);
+        for (int k = 0; k < 3; ++k) out[k] = d[k] + (1 - d[3]) * out[k];
+      }
+    });
+  }
+  if (layers.drops) result.drops = std::move(drops_buf);
+  return result;
+}
+
+}  // namespace rivulet::comp

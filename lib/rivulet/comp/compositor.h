@@ -1,0 +1,61 @@
+/// @file compositor.h
+/// @brief One frame of the comp (DESIGN.md "Compositing" steps 4-8, in the working space): the
+/// wet film's soft blur and ripple, fog that the water clears, the drops through the chosen
+/// DropOptics (sampled through a mip pyramid, since drops minify the scene strongly) with
+/// Fresnel reflection, highlights and tint, defocus, and the optional layers (drops-only and
+/// trails-only premultiplied RGBA, and the STMap of the refraction in Nuke's convention).
+///
+/// The plate comes in premultiplied (as OpenEXR stores it) and in the working space; colour
+/// conversion and un/re-premultiplication around it are the caller's (comp_pipeline.h).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "rivulet/comp/drop_optics.h"
+#include "rivulet/comp/image_rgba.h"
+#include "rivulet/comp/pane_geometry.h"
+#include "rivulet/comp/water_field.h"
+
+namespace rivulet::comp {
+
+struct LookSettings {
+  std::optional<std::array<float, 3>> tint;  ///< transmission per millimetre of water (RGB)
+  double fog = 0;                            ///< 0-1 condensation density
+  double film_blur_px = 6;                   ///< blur of fully wet film
+  double film_distort_px = 2;                ///< ripple of fully wet film
+  std::array<float, 3> environment_rgb{0.03f, 0.03f, 0.03f};  ///< what the water reflects
+  double highlight_intensity = 4;                             ///< light seen in specular highlights
+  double focus_m = 10;                                        ///< focus distance for defocus
+  bool defocus = true;  ///< blur drops by the circle of confusion
+};
+
+struct LayerSet {
+  bool drops = false;
+  bool trails = false;
+  bool stmap = false;
+};
+
+struct CompResult {
+  ImageRgba beauty;          ///< premultiplied RGBA over `beauty.data`
+  ImageRgba drops;           ///< when requested: drops only, premultiplied (A = coverage)
+  ImageRgba trails;          ///< when requested: trails only, premultiplied
+  std::vector<float> stmap;  ///< when requested: s, t per pixel of beauty.data
+  double coc_px = 0;         ///< defocus applied to the drops
+  long wet_pixels = 0;       ///< pixels with water coverage
+};
+
+/// The pixels (absolute coordinates) the water or film can change, for a plate whose display
+/// window is `display`: empty for a dry pane.
+PixelWindow wet_window(const WaterField& water, const PaneGeometry& geometry,
+                       const PixelWindow& display, double margin_px);
+
+/// Composites one frame. `plate` is premultiplied, in the working space. The output data window
+/// holds the plate's data window and every pixel the water touches (all of the display window
+/// with fog).
+CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
+                           const PaneGeometry& geometry, const DropOptics& optics,
+                           const LookSettings& look, const LayerSet& layers);
+
+}  // namespace rivulet::comp

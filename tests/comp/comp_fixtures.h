@@ -1,0 +1,61 @@
+// Plates and water fields made in code for the compositor's tests.
+#pragma once
+
+#include <cmath>
+
+#include "rivulet/comp/image_rgba.h"
+#include "rivulet/comp/pane_geometry.h"
+#include "rivulet/comp/water_field.h"
+
+namespace rivulet::comp::testing {
+
+/// A plate whose red channel rises left to right (x / width), green top to bottom, blue 0.25.
+inline ImageRgba gradient_plate(int width, int height) {
+  ImageRgba img({0, 0, width - 1, height - 1}, {0, 0, width - 1, height - 1});
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      float* p = img.at(x, y);
+      p[0] = (x + 0.5f) / width;
+      p[1] = (y + 0.5f) / height;
+      p[2] = 0.25f;
+      p[3] = 1.0f;
+    }
+  }
+  return img;
+}
+
+/// One spherical cap of base radius `a_m` and contact angle `theta_deg` centred at pane point
+/// (cx, cy), on the given side, rasterised into texels (hard edge).
+inline void add_cap(WaterField& field, double cx, double cy, double a_m, double theta_deg,
+                    DropsSide side) {
+  const double theta = theta_deg * M_PI / 180.0;
+  const double radius = a_m / std::sin(theta);
+  const double centre_below = radius * std::cos(theta);  // sphere centre below the glass face
+  const double tw = field.pane_width_m() / field.width();
+  const double th = field.pane_height_m() / field.height();
+  const double sign = side == DropsSide::far_side ? -1.0 : 1.0;
+  for (int j = 0; j < field.height(); ++j) {
+    for (int i = 0; i < field.width(); ++i) {
+      const double x = (i + 0.5) * tw, y = field.pane_height_m() - (j + 0.5) * th;
+      const double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      if (r2 >= a_m * a_m) continue;
+      const double zs = std::sqrt(radius * radius - r2);  // sphere height above its centre
+      WaterTexel& t = field.at(i, j);
+      t.coverage = 1;
+      t.thickness_m = static_cast<float>(zs - centre_below);
+      t.nx = static_cast<float>((x - cx) / radius);
+      t.ny = static_cast<float>((y - cy) / radius);
+      t.nz = static_cast<float>(sign * zs / radius);
+    }
+  }
+}
+
+inline GlassSpec glass(double w, double h, DropsSide side = DropsSide::far_side) {
+  GlassSpec g;
+  g.pane_width_m = w;
+  g.pane_height_m = h;
+  g.side = side;
+  return g;
+}
+
+}  // namespace rivulet::comp::testing

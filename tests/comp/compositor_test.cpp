@@ -1,0 +1,169 @@
+// One frame of the comp on plates and water made in code.
+#include "rivulet/comp/compositor.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include "comp_fixtures.h"
+#include "rivulet/comp/refract_optics.h"
+
+namespace rivulet::comp {
+namespace {
+
+using testing::add_cap;
+using testing::glass;
+using testing::gradient_plate;
+
+struct Frame {
+  ImageRgba plate = gradient_plate(400, 200);
+  WaterField water{400, 200, 0.4, 0.2};
+  PaneGeometry geometry{400, 200, glass(0.4, 0.2), CameraSpec{}};
+  LookSettings look;
+  LayerSet layers;
+
+  CompResult run() const {
+    const RefractOptics optics(OpticsContext{geometry, water, {}});
+    return composite_frame(plate, water, geometry, optics, look, layers);
+  }
+};
+
+TEST(Compositor, DryPaneGivesThePlateBack) {
+  Frame f;
+  f.plate = ImageRgba({0, 0, 399, 199}, {50, 20, 300, 150});
+  for (std::size_t i = 0; i < f.plate.rgba.size(); ++i) f.plate.rgba[i] = 0.001f * (i % 977);
+  f.layers = {true, true, true};
+  const CompResult r = f.run();
+  EXPECT_EQ(r.beauty.data, f.plate.data);
+  EXPECT_EQ(r.beauty.display, f.plate.display);
+  EXPECT_EQ(0, std::memcmp(r.beauty.rgba.data(), f.plate.rgba.data(),
+                           f.plate.rgba.size() * sizeof(float)));
+  for (float v : r.drops.rgba) ASSERT_EQ(v, 0.0f);
+  EXPECT_EQ(r.wet_pixels, 0);
+  // STMap identity, Nuke's convention: s, t of the pixel centre from the bottom-left.
+  EXPECT_FLOAT_EQ(r.stmap[0], 50.5f / 400);
+  EXPECT_FLOAT_EQ(r.stmap[1], 1.0f - 20.5f / 200);
+}
+
+TEST(Compositor, GradientIsInvertedInsideAHemisphere) {
+  Frame f;
+  add_cap(f.water, 0.2, 0.1, 0.02, 90, DropsSide::far_side);  // 20 px radius
+  const CompResult r = f.run();
+  // Red rises with x on the plate; through the drop it falls with x near the axis.
+  const int y = 100;
+  for (int x = 194; x <= 205; ++x) {
+    EXPECT_LT(r.beauty.at(x + 1, y)[0], r.beauty.at(x, y)[0]) << x;
+  }
+  EXPECT_LT(r.beauty.at(190, y)[0], r.beauty.at(190, 200 - y)[0] + 1.0f);
+  // Outside it the plate is untouched.
+  EXPECT_EQ(r.beauty.at(100, y)[0], f.plate.at(100, y)[0]);
+  // Green (rising downwards) falls downwards through the drop.
+  EXPECT_LT(r.beauty.at(200, 104)[1], r.beauty.at(200, 96)[1]);
+}
+
+TEST(Compositor, RimsAreDarkAndLayersCarryCoverage) {
+  Frame f;
+  add_cap(f.water, 0.2, 0.1, 0.02, 90, DropsSide::far_side);
+  f.layers = {true, true, true};
+  const CompResult r = f.run();
+  // Near the rim (total internal reflection) the drop shows only the dim environment.
+  EXPECT_LT(r.beauty.at(217, 100)[0], 0.1f);
+  EXPECT_FLOAT_EQ(r.drops.at(200, 100)[3], 1.0f);
+  EXPECT_FLOAT_EQ(r.drops.at(100, 100)[3], 0.0f);
+  EXPECT_FLOAT_EQ(r.trails.at(200, 100)[3], 0.0f);
+  // Premultiplied drops layer over the plate rebuilds the beauty.
+  for (const int x : {190, 200, 210, 100}) {
+    const float* d = r.drops.at(x, 100);
+    const float* p = f.plate.at(x, 100);
+    EXPECT_NEAR(d[0] + (1 - d[3]) * p[0], r.beauty.at(x, 100)[0], 1e-6) << x;
+  }
+  EXPECT_GT(r.wet_pixels, 1000);
+}
+
+TEST(Compositor, NoNaNOrInfFromDegenerateWater) {
+  Frame f;
+  for (int j = 0; j < 200; ++j) {
+    for (int i = 0; i < 400; ++i) {
+      WaterTexel& t = f.water.at(i, j);
+      t.coverage = ((i * 7 + j * 3) % 5) / 4.0f;
+      t.thickness_m = ((i + j) % 3) * 1e-3f;
+      t.nx = static_cast<float>(std::sin(i * 0.7));
+      t.ny = static_cast<float>(std::cos(j * 1.3));
+      t.nz = (i % 11 == 0) ? 0.0f : -0.2f;
+      t.wetness = (j % 4) / 3.0f;
+    }
+  }
+  f.look.fog = 0.5;
+  f.layers = {true, true, true};
+  const CompResult r = f.run();
+  for (float v : r.beauty.rgba) ASSERT_TRUE(std::isfinite(v));
+  for (float v : r.stmap) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(Compositor, SameBitsWhateverTheThreadCount) {
+  Frame f;
+  add_cap(f.water, 0.1, 0.1, 0.01, 70, DropsSide::far_side);
+  add_cap(f.water, 0.3, 0.05, 0.015, 90, DropsSide::far_side);
+  for (int i = 0; i < 400; ++i) f.water.at(i, 150).wetness = 0.8f;
+  f.layers = {true, true, true};
+  CompResult one, many;
+  tbb::task_arena(1).execute([&] { one = f.run(); });
+  tbb::task_arena(4).execute([&] { many = f.run(); });
+  ASSERT_EQ(one.beauty.rgba.size(), many.beauty.rgba.size());
+  EXPECT_EQ(0, std::memcmp(one.beauty.rgba.data(), many.beauty.rgba.data(),
+                           one.beauty.rgba.size() * sizeof(float)));
+  EXPECT_EQ(0, std::memcmp(one.stmap.data(), many.stmap.data(), one.stmap.size() * 4));
+}
+
+TEST(Compositor, DataWindowGrowsToHoldTheDrops) {
+  Frame f;
+  f.plate = ImageRgba({0, 0, 399, 199}, {100, 50, 300, 150});
+  add_cap(f.water, 0.03, 0.03, 0.01, 60, DropsSide::far_side);  // bottom-left, off the plate
+  const CompResult r = f.run();
+  EXPECT_TRUE(r.beauty.data.contains(f.plate.data));
+  EXPECT_LE(r.beauty.data.x0, 20);
+  EXPECT_GE(r.beauty.data.y1, 180);
+}
+
+TEST(Compositor, FogIsClearedByWater) {
+  Frame f;
+  add_cap(f.water, 0.2, 0.1, 0.02, 40, DropsSide::far_side);
+  f.look.fog = 0.8;
+  const CompResult r = f.run();
+  // Fog pulls the red gradient towards its blurred mean (0.5): the left edge brightens...
+  EXPECT_GT(r.beauty.at(40, 100)[0], f.plate.at(40, 100)[0] + 0.15f);
+  // ... but the drop's centre is clear: it sees the plate through a nearly flat cap.
+  EXPECT_NEAR(r.beauty.at(200, 100)[0], f.plate.at(200, 100)[0], 0.05f);
+}
+
+TEST(Compositor, DefocusSpreadsTheDropsAndKeepsTheirAlpha) {
+  Frame f;
+  add_cap(f.water, 0.2, 0.1, 0.01, 60, DropsSide::far_side);
+  f.layers.drops = true;
+  const CompResult sharp = f.run();
+  f.geometry = PaneGeometry(400, 200, glass(0.4, 0.2), CameraSpec{35, 36, 2.8, std::nullopt});
+  const CompResult soft = f.run();
+  EXPECT_GT(soft.coc_px, 5.0);
+  double a0 = 0, a1 = 0;
+  for (std::size_t i = 3; i < sharp.drops.rgba.size(); i += 4) a0 += sharp.drops.rgba[i];
+  for (std::size_t i = 3; i < soft.drops.rgba.size(); i += 4) a1 += soft.drops.rgba[i];
+  EXPECT_NEAR(a1, a0, a0 * 0.01);
+  EXPECT_EQ(sharp.drops.at(200, 100 - 14)[3], 0.0f);
+  EXPECT_GT(soft.drops.at(200, 100 - 14)[3], 0.0f);
+}
+
+TEST(Compositor, TintAbsorbsWithThickness) {
+  Frame f;
+  add_cap(f.water, 0.2, 0.1, 0.02, 30, DropsSide::far_side);
+  f.look.tint = std::array<float, 3>{1.0f, 0.2f, 0.2f};
+  const CompResult tinted = f.run();
+  f.look.tint.reset();
+  const CompResult clear = f.run();
+  EXPECT_NEAR(tinted.beauty.at(200, 100)[0], clear.beauty.at(200, 100)[0], 1e-6);
+  EXPECT_LT(tinted.beauty.at(200, 100)[2], 0.5f * clear.beauty.at(200, 100)[2]);
+}
+
+}  // namespace
+}  // namespace rivulet::comp
