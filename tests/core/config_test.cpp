@@ -160,6 +160,10 @@ TEST(ConfigErrors, OutOfRange) {
 TEST(ConfigErrors, WrongType) {
   EXPECT_EQ(error_of("pane:\n  tilt_deg: abc\n"),
             "c.yaml:2:13: pane.tilt_deg: expected a number, got 'abc'");
+  EXPECT_EQ(error_of("pane:\n  tilt_deg: 1.5rad\n"),
+            "c.yaml:2:13: pane.tilt_deg: expected a number, got '1.5rad'");
+  EXPECT_EQ(error_of("pane:\n  tilt_deg: .inf\n"),
+            "c.yaml:2:13: pane.tilt_deg: expected a number, got '.inf'");
   EXPECT_EQ(error_of("pane:\n  tilt_deg: [1, 2]\n"),
             "c.yaml:2:13: pane.tilt_deg: expected a number, got a list");
   EXPECT_EQ(error_of("seed: 2.5\n"), "c.yaml:1:7: seed: expected an integer, got '2.5'");

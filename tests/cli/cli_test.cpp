@@ -1,0 +1,121 @@
+// Whole-binary tests of `rivulet`: --version names the five libraries with the versions their
+// own tools and headers report, --help lists the common options, and an unknown option or
+// subcommand fails by name with the usage line.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <regex>
+#include <string>
+
+#include <embree3/rtcore_config.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& command) {
+  Result result;
+  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
+    result.output.append(buffer.data(), n);
+  }
+  const int status = ::pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string rivulet(const std::string& args) {
+  return std::string("'") + RIVULET_BINARY + "' " + args;
+}
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+// The version --version prints on the line of `name`.
+std::string reported_version(const std::string& version_text, const std::string& name) {
+  std::smatch m;
+  if (!std::regex_search(version_text, m, std::regex(name + R"(\s+([0-9][0-9.]*))"))) return "";
+  return m[1];
+}
+
+// `tool` reports `reported` or a longer form of it (2.4.7 for 2.4.7.1, 10.0.1 for 10.0.1abi10).
+void expect_same_version(const std::string& reported, const std::string& tool) {
+  ASSERT_FALSE(reported.empty());
+  EXPECT_EQ(tool.compare(0, reported.size(), reported), 0) << reported << " vs " << tool;
+  if (tool.size() > reported.size()) {
+    EXPECT_FALSE(std::isdigit(static_cast<unsigned char>(tool[reported.size()])))
+        << reported << " vs " << tool;
+  }
+}
+
+TEST(Cli, VersionNamesTheFiveLibraries) {
+  const Result r = run(rivulet("--version"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("rivulet ", 0), 0u) << r.output;
+  const std::pair<const char*, const char*> wanted[] = {{"OpenVDB", "10.0."},
+                                                        {"OpenEXR", "3.1."},
+                                                        {"OpenColorIO", "2.1."},
+                                                        {"OpenImageIO", "2.4."},
+                                                        {"Embree", "3.13."}};
+  for (const auto& [name, prefix] : wanted) {
+    const std::string v = reported_version(r.output, name);
+    EXPECT_EQ(v.rfind(prefix, 0), 0u) << name << " " << v << "\n" << r.output;
+  }
+}
+
+TEST(Cli, VersionsMatchWhatTheLibrariesReport) {
+  const std::string text = run(rivulet("--version")).output;
+  for (const char* package : {"OpenColorIO", "OpenImageIO", "OpenEXR"}) {
+    const Result tool = run(std::string("pkg-config --modversion ") + package);
+    if (tool.status != 0) GTEST_SKIP() << "pkg-config does not know " << package;
+    expect_same_version(reported_version(text, package), trimmed(tool.output));
+  }
+  const Result vdb = run("vdb_print --version");
+  std::smatch m;
+  if (vdb.status == 0 &&
+      std::regex_search(vdb.output, m, std::regex(R"(library version: (\S+))"))) {
+    expect_same_version(reported_version(text, "OpenVDB"), m[1]);
+  } else {
+    ADD_FAILURE() << "vdb_print --version: " << vdb.output;
+  }
+  expect_same_version(reported_version(text, "Embree"), RTC_VERSION_STRING);
+}
+
+TEST(Cli, HelpListsCommonOptions) {
+  const Result r = run(rivulet("--help"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* option : {"--version", "--verbose", "--quiet", "--threads", "--json"}) {
+    EXPECT_NE(r.output.find(option), std::string::npos) << option << "\n" << r.output;
+  }
+}
+
+TEST(Cli, UnknownOptionFailsByName) {
+  const Result r = run(rivulet("--no-such-option"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--no-such-option"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("usage: rivulet"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownSubcommandFailsByName) {
+  const Result r = run(rivulet("bogus-command"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("bogus-command"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("usage: rivulet"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadThreadsValueFails) {
+  const Result r = run(rivulet("--threads -3"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+}
+
+}  // namespace
