@@ -67,6 +67,8 @@ TEST_F(AovWriter, ChannelsTypesAndAttributesAsOpenExrSeesThem) {
   EXPECT_EQ(h.compression(), Imf::PIZ_COMPRESSION);
   EXPECT_EQ(h.displayWindow(), Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(5, 3)));
   EXPECT_EQ(h.dataWindow(), h.displayWindow());
+  // 1.2 m over 6 px wide, 0.8 m over 4 px high: square pixels.
+  EXPECT_FLOAT_EQ(h.pixelAspectRatio(), 1.0f);
   int count = 0;
   for (auto it = h.channels().begin(); it != h.channels().end(); ++it, ++count) {
     const std::string name = it.name();

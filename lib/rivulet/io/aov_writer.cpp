@@ -96,6 +96,9 @@ void write_aov_exr(const std::string& path, const field::AovFrame& frame, const 
     Imf::Header h(frame.width, frame.height);
     h.compression() = to_imf(compression);
     h.lineOrder() = Imf::INCREASING_Y;
+    if (header.pane_width_m > 0 && header.pane_height_m > 0)
+      h.pixelAspectRatio() = static_cast<float>((header.pane_width_m / frame.width) /
+                                                (header.pane_height_m / frame.height));
     Imf::addFramesPerSecond(h, Imf::guessExactFps(header.fps));
     h.insert(kAttrFrame, Imf::IntAttribute(header.frame));
     h.insert(kAttrPaneSize,

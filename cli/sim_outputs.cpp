@@ -1,0 +1,135 @@
+// Per-frame outputs of `rivulet sim` (issue #4): AOV EXRs from the field rasteriser.
+#include "cli/sim_outputs.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/error.h"
+#include "rivulet/core/version.h"
+#include "rivulet/field/height_field.h"
+
+namespace rivulet::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxResolution = 32768;
+constexpr int kDefaultWidth = 1024;
+
+core::FramePattern frame_pattern(const std::string& option, const std::string& text,
+                                 std::size_t n_frames) {
+  core::FramePattern p = with_context(option, [&] { return core::FramePattern::parse(text); });
+  if (!p.has_token() && n_frames > 1)
+    throw UsageError(
+        fmt::format("{} '{}' has no frame token (####, %04d or @) but {} frames are simulated",
+                    option, text, n_frames));
+  return p;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+// Every frame's path: writable folder, not an input, not existing under --no-clobber.
+void check_outputs(const std::string& option, const core::FramePattern& p,
+                   const std::vector<int>& frames, const SimOutputContext& context,
+                   bool no_clobber) {
+  std::set<std::string> folders;
+  for (int frame : frames) {
+    const std::string path = p.expand(frame);
+    const std::string folder = fs::path(path).parent_path().string();
+    if (folders.insert(folder).second) with_context(option, [&] { core::check_writable(path); });
+    for (const std::string& in : context.inputs)
+      if (!in.empty() && same_file(path, in))
+        throw UsageError(fmt::format("{} '{}' would overwrite the input '{}'", option, path, in));
+    std::error_code ec;
+    if (no_clobber && fs::exists(path, ec))
+      throw IoError(fmt::format("{}: '{}' exists and --no-clobber is given", option, path));
+  }
+}
+
+}  // namespace
+
+std::pair<int, int> parse_resolution(const std::string& option, const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w <= 0 || h <= 0 || w > kMaxResolution || h > kMaxResolution)
+    throw UsageError(
+        fmt::format("{} '{}': expected WIDTHxHEIGHT in pixels (1 to {}), e.g. 2048x1152", option,
+                    text, kMaxResolution));
+  return {w, h};
+}
+
+void add_sim_output_options(CLI::App& cmd, SimOutputOptions& o) {
+  cmd.add_option("--aov", o.aov, "AOV EXR pattern, one file a frame, e.g. out/drops.####.exr");
+  cmd.add_option("--resolution", o.resolution,
+                 "AOV raster WIDTHxHEIGHT (default: 1024 wide, the pane's aspect)");
+  cmd.add_option("--compression", o.compression,
+                 "AOV EXR compression: zip (default), zips, piz, rle, none (lossless only)");
+  cmd.add_flag("--no-clobber", o.no_clobber, "Refuse to overwrite existing output files");
+}
+
+SimOutputs::SimOutputs(SimOutputOptions options, SimOutputContext context,
+                       const std::vector<int>& frames)
+    : options_(std::move(options)), context_(std::move(context)) {
+  if (options_.aov.empty()) {
+    if (!options_.resolution.empty())
+      throw UsageError("--resolution is given but no --aov to write at that resolution");
+    return;
+  }
+  if (!(context_.pane_width_m > 0) || !(context_.pane_height_m > 0))
+    throw UsageError(fmt::format("--aov: the pane is {} x {} m; it needs a positive size",
+                                 context_.pane_width_m, context_.pane_height_m));
+  compression_ = io::parse_aov_compression(options_.compression);
+  if (options_.resolution.empty()) {
+    width_ = kDefaultWidth;
+    height_ = std::max(1, static_cast<int>(std::lround(kDefaultWidth * context_.pane_height_m /
+                                                       context_.pane_width_m)));
+  } else {
+    std::tie(width_, height_) = parse_resolution("--resolution", options_.resolution);
+  }
+  aov_ = frame_pattern("--aov", options_.aov, frames.size());
+  check_outputs("--aov", *aov_, frames, context_, options_.no_clobber);
+}
+
+void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
+                             int frame) const {
+  if (!aov_) return;
+  const field::HeightField height(drops, &grid);
+  field::AovOptions ao;
+  ao.face = context_.drops_side;
+  ao.fps = context_.fps;
+  const field::RasterSpec raster{width_, height_, context_.pane_width_m, context_.pane_height_m};
+  const field::AovFrame aovs = field::rasterise_aovs(height, &grid, raster, ao);
+  io::AovHeader h;
+  h.frame = frame;
+  h.fps = context_.fps;
+  h.pane_width_m = context_.pane_width_m;
+  h.pane_height_m = context_.pane_height_m;
+  h.drops_side = context_.drops_side;
+  h.glass_thickness_m = context_.glass_thickness_m;
+  h.version = rivulet::version();
+  h.config_hash = context_.config_hash;
+  h.command_line = context_.command_line;
+  io::write_aov_exr(aov_->expand(frame), aovs, h, compression_);
+}
+
+nlohmann::json SimOutputs::summary() const {
+  nlohmann::json j = nlohmann::json::object();
+  if (aov_) {
+    j["aov"] = aov_->text();
+    j["resolution"] = {width_, height_};
+    j["compression"] = io::aov_compression_name(compression_);
+  }
+  return j;
+}
+
+}  // namespace rivulet::cli

@@ -1,0 +1,94 @@
+/// @file sim_outputs.h
+/// @brief The per-frame outputs of `rivulet sim` (DESIGN.md "Per-frame outputs", issue #4): the
+/// options, their checks before the simulation starts (patterns, writable folders, --no-clobber,
+/// outputs that name inputs), and writing one frame's files from the simulation state.
+///
+/// Extending: a new output adds its fields to SimOutputOptions, its flags in
+/// add_sim_output_options, its checks in the SimOutputs constructor and its writer call in
+/// SimOutputs::write_frame.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "rivulet/core/frames.h"
+#include "rivulet/field/aov_frame.h"
+#include "rivulet/io/aov_writer.h"
+#include "rivulet/sim/droplet.h"
+#include "rivulet/sim/surface_grid.h"
+
+namespace rivulet::cli {
+
+struct SimOutputOptions {
+  // AOV EXRs
+  std::string aov;                  ///< --aov pattern, e.g. out/drops.####.exr
+  std::string resolution;           ///< --resolution WxH (default: 1024 wide, the pane's aspect)
+  std::string compression = "zip";  ///< --compression zip|zips|piz|rle|none
+  // shared by every output
+  bool no_clobber = false;  ///< --no-clobber: refuse to overwrite existing outputs
+};
+
+/// Adds --aov, --resolution, --compression, --no-clobber to `cmd`.
+void add_sim_output_options(CLI::App& cmd, SimOutputOptions& options);
+
+/// What the writers need to know about the pane and the run (from the sim's params).
+struct SimOutputContext {
+  double pane_width_m = 0, pane_height_m = 0;
+  field::DropsFace drops_side = field::DropsFace::Far;
+  double glass_thickness_m = 0;
+  double fps = 24;
+  std::string config_hash;
+  std::string command_line;
+  std::vector<std::string> inputs;  ///< files the run reads (config, maps): never overwritten
+};
+
+/// Fills the pane part of a context from sim::SimParams (templated so this header does not
+/// depend on the engine's headers).
+template <class Params>
+SimOutputContext output_context_of(const Params& p) {
+  SimOutputContext c;
+  c.pane_width_m = p.pane.width_m;
+  c.pane_height_m = p.pane.height_m;
+  c.drops_side = p.pane.drops_side == decltype(p.pane.drops_side)::Near ? field::DropsFace::Near
+                                                                        : field::DropsFace::Far;
+  c.glass_thickness_m = p.pane.glass_thickness_m;
+  c.fps = p.time.fps;
+  return c;
+}
+
+class SimOutputs {
+ public:
+  /// Checks everything that can be checked before simulating `frames`: throws UsageError or
+  /// IoError naming the option and the path at fault.
+  SimOutputs(SimOutputOptions options, SimOutputContext context, const std::vector<int>& frames);
+
+  bool any() const { return aov_.has_value(); }
+  /// Writes the outputs of `frame` from the current drops and surface grid.
+  void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
+                   int frame) const;
+  /// Same, from a sim::Simulation (anything with drops() and grid()).
+  template <class Simulation>
+  void write_frame(const Simulation& sim, int frame) const {
+    write_frame(sim.drops(), sim.grid(), frame);
+  }
+  /// {"aov": pattern, "resolution": [w, h], "compression": name} for the --json summary.
+  nlohmann::json summary() const;
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  SimOutputOptions options_;
+  SimOutputContext context_;
+  std::optional<core::FramePattern> aov_;
+  int width_ = 0, height_ = 0;
+  io::AovCompression compression_ = io::AovCompression::Zip;
+};
+
+/// Parses "2048x1152". Throws UsageError naming `option` and the text.
+std::pair<int, int> parse_resolution(const std::string& option, const std::string& text);
+
+}  // namespace rivulet::cli
