@@ -1,0 +1,341 @@
+// The demo's procedural night-street plate (see street_plate.h). The look follows what a camera
+// focused on rain on a window sees of the street behind it: lights defocused into discs with a
+// crisp, slightly brighter rim (the circle of confusion of a lens at a wide aperture), windows
+// softened, wet asphalt reflecting the lights as stretched discs.
+#include "rivulet/comp/street_plate.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfChromaticitiesAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfFramesPerSecond.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <fmt/format.h>
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/error.h"
+#include "rivulet/core/rng.h"
+
+namespace rivulet::comp {
+namespace {
+
+// Scene layout, in plate heights (v down from the top of the frame).
+constexpr double kHorizonV = 0.62;
+constexpr double kLightCellU = 0.15;
+constexpr double kMaxLightReachU = 0.075;  // largest disc radius plus its soft edge
+constexpr double kReflectionStretch = 2.5;
+constexpr double kReflectionGain = 0.15;
+
+struct Rgb {
+  float r, g, b;
+};
+Rgb operator*(Rgb c, double k) {
+  return {static_cast<float>(c.r * k), static_cast<float>(c.g * k), static_cast<float>(c.b * k)};
+}
+
+// Light colours, ACEScg, unit peak.
+constexpr Rgb kSodium{1.0f, 0.42f, 0.08f};
+constexpr Rgb kLedWhite{0.72f, 0.84f, 1.0f};
+constexpr Rgb kHeadlight{1.0f, 0.92f, 0.8f};
+constexpr Rgb kTaillight{1.0f, 0.03f, 0.01f};
+constexpr Rgb kSignColours[] = {
+    {1.0f, 0.1f, 0.6f}, {0.1f, 0.75f, 1.0f}, {0.2f, 1.0f, 0.3f}, {1.0f, 0.7f, 0.4f}};
+constexpr Rgb kWindowColours[] = {{1.0f, 0.62f, 0.32f}, {0.62f, 0.78f, 1.0f}, {0.35f, 0.5f, 1.0f}};
+
+enum Stream : std::uint32_t { kLights = 1, kFarBuildings = 2, kNearBuildings = 3, kWindows = 4 };
+
+core::Rng cell_rng(std::uint64_t seed, Stream stream, std::int64_t cell) {
+  return core::Rng(
+      core::RngKey{seed, 0, stream, static_cast<std::uint64_t>(cell), core::RngPurpose::Plate});
+}
+
+// One row of buildings: one building per cell, set back from the cell's edges.
+struct BuildingLayer {
+  Stream stream;
+  double cell_u;
+  double min_height, max_height;
+  Rgb facade;
+  double pitch_u, pitch_v;  // window grid
+  double window_u, window_v;
+  double lit_fraction;
+  double min_glow, max_glow;
+};
+
+constexpr BuildingLayer kFarLayer{kFarBuildings, 0.22,  0.22,  0.48, {0.006f, 0.007f, 0.011f},
+                                  0.028,         0.036, 0.016, 0.02, 0.3,
+                                  0.04,          0.35};
+constexpr BuildingLayer kNearLayer{kNearBuildings, 0.45,  0.3,   0.6,   {0.011f, 0.009f, 0.008f},
+                                   0.06,           0.075, 0.034, 0.044, 0.4,
+                                   0.15,           1.4};
+
+struct Building {
+  std::int64_t cell = 0;
+  double u0 = 0, u1 = 0, v_top = 0;
+};
+
+Building building_in_cell(std::uint64_t seed, const BuildingLayer& layer, std::int64_t cell) {
+  core::Rng rng = cell_rng(seed, layer.stream, cell);
+  Building b;
+  b.cell = cell;
+  const double left = static_cast<double>(cell) * layer.cell_u;
+  b.u0 = left + rng.uniform(0.0, 0.12) * layer.cell_u;
+  b.u1 = left + layer.cell_u - rng.uniform(0.0, 0.12) * layer.cell_u;
+  b.v_top = kHorizonV - rng.uniform(layer.min_height, layer.max_height);
+  return b;
+}
+
+std::vector<Building> buildings_between(std::uint64_t seed, const BuildingLayer& layer, double u0,
+                                        double u1) {
+  std::vector<Building> out;
+  const auto first = static_cast<std::int64_t>(std::floor(u0 / layer.cell_u));
+  const auto last = static_cast<std::int64_t>(std::floor(u1 / layer.cell_u));
+  for (std::int64_t c = first; c <= last; ++c) out.push_back(building_in_cell(seed, layer, c));
+  return out;
+}
+
+double smoothstep(double e0, double e1, double x) {
+  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// 1 inside [a, b], 0 outside, with soft edges of half-width s.
+double soft_box(double x, double a, double b, double s) {
+  return smoothstep(a - s, a + s, x) * (1.0 - smoothstep(b - s, b + s, x));
+}
+
+// Radiance of a building's facade and windows at (u, v), and its coverage there.
+Rgb shade_building(std::uint64_t seed, const BuildingLayer& layer, const Building& b, double u,
+                   double v, double soft) {
+  Rgb c = layer.facade;
+  const double lu = u - b.u0;
+  const double lv = v - b.v_top;
+  const auto col = static_cast<std::int64_t>(std::floor(lu / layer.pitch_u));
+  const auto row = static_cast<std::int64_t>(std::floor(lv / layer.pitch_v));
+  if (col < 0 || row < 0) return c;
+  const double cu = lu - (static_cast<double>(col) + 0.5) * layer.pitch_u;
+  const double cv = lv - (static_cast<double>(row) + 0.5) * layer.pitch_v;
+  if (b.u0 + (static_cast<double>(col) + 1.0) * layer.pitch_u > b.u1) return c;
+  const double in = soft_box(cu, -0.5 * layer.window_u, 0.5 * layer.window_u, soft) *
+                    soft_box(cv, -0.5 * layer.window_v, 0.5 * layer.window_v, soft);
+  if (in <= 0.0) return c;
+  core::Rng rng(core::RngKey{seed, row, kWindows,
+                             static_cast<std::uint64_t>(b.cell * 4096 + col) * 4 + layer.stream,
+                             core::RngPurpose::Plate});
+  if (rng.uniform() >= layer.lit_fraction) return c;
+  const Rgb tone = kWindowColours[rng.next_u64() % 3];
+  const double glow = layer.min_glow * std::pow(layer.max_glow / layer.min_glow, rng.uniform());
+  const Rgb w = tone * (glow * in);
+  return {c.r + w.r, c.g + w.g, c.b + w.b};
+}
+
+Rgb sky(double v) {
+  const double t = std::clamp(v / kHorizonV, 0.0, 1.0);
+  const double k = t * t;
+  return {static_cast<float>(0.004 + k * 0.031), static_cast<float>(0.006 + k * 0.016),
+          static_cast<float>(0.018 - k * 0.004)};
+}
+
+Rgb street(double v) {
+  const double t = std::clamp((v - kHorizonV) / (1.0 - kHorizonV), 0.0, 1.0);
+  return {static_cast<float>(0.010 - 0.004 * t), static_cast<float>(0.008 - 0.003 * t),
+          static_cast<float>(0.008 - 0.002 * t)};
+}
+
+double log_uniform(core::Rng& rng, double lo, double hi) {
+  return lo * std::pow(hi / lo, rng.uniform());
+}
+
+void add_light(std::vector<BokehLight>& out, double u, double v, double radius, Rgb colour,
+               double ground_v) {
+  BokehLight l;
+  l.u = u;
+  l.v = v;
+  l.radius = radius;
+  l.rgb[0] = colour.r;
+  l.rgb[1] = colour.g;
+  l.rgb[2] = colour.b;
+  out.push_back(l);
+  if (ground_v <= 0.0) return;
+  BokehLight r = l;  // the reflection on the wet street
+  r.v = ground_v + 0.5 * (ground_v - v);
+  r.stretch_v = kReflectionStretch;
+  for (float& x : r.rgb) x *= static_cast<float>(kReflectionGain);
+  out.push_back(r);
+}
+
+void lights_in_cell(std::uint64_t seed, std::int64_t cell, std::vector<BokehLight>& out) {
+  core::Rng rng = cell_rng(seed, kLights, cell);
+  const double left = static_cast<double>(cell) * kLightCellU;
+  auto at_u = [&] { return left + rng.uniform(0.0, kLightCellU); };
+  if (rng.uniform() < 0.7) {  // a street lamp
+    const double u = at_u();
+    const double v = rng.uniform(0.30, 0.42);
+    const Rgb c = rng.uniform() < 0.6 ? kSodium * log_uniform(rng, 6.0, 16.0)
+                                      : kLedWhite * log_uniform(rng, 5.0, 12.0);
+    add_light(out, u, v, rng.uniform(0.035, 0.06), c, 0.72);
+  }
+  if (rng.uniform() < 0.5) {  // a car: a pair of head- or tail-lights
+    const double u = at_u();
+    const double v = rng.uniform(0.66, 0.72);
+    const double radius = rng.uniform(0.025, 0.04);
+    const bool coming = rng.uniform() < 0.5;
+    const Rgb c =
+        coming ? kHeadlight * log_uniform(rng, 8.0, 20.0) : kTaillight * log_uniform(rng, 3.0, 8.0);
+    const double spacing = rng.uniform(2.2, 2.8) * radius;
+    add_light(out, u, v, radius, c, 0.74);
+    add_light(out, u + spacing, v, radius, c, 0.74);
+  }
+  const int signs = 1 + static_cast<int>(rng.next_u64() % 2);
+  for (int k = 0; k < signs; ++k) {  // shop signs and lit doorways
+    const double u = at_u();
+    const Rgb c = kSignColours[rng.next_u64() % 4] * log_uniform(rng, 0.8, 4.0);
+    add_light(out, u, rng.uniform(0.48, 0.62), rng.uniform(0.02, 0.05), c, 0.0);
+  }
+  for (int k = 0; k < 2; ++k) {  // far-away small lights
+    const double u = at_u();
+    const Rgb c = kSignColours[3] * log_uniform(rng, 1.0, 5.0);
+    add_light(out, u, rng.uniform(0.5, 0.6), rng.uniform(0.008, 0.015), c, 0.0);
+  }
+}
+
+// Radiance a bokeh disc adds at distance (du, dv) from its centre: flat with a brighter rim and
+// a soft edge about a pixel wide.
+double disc_weight(const BokehLight& l, double du, double dv, double pixel) {
+  const double dvs = dv / l.stretch_v;
+  const double d = std::sqrt(du * du + dvs * dvs);
+  const double soft = 0.05 * l.radius + pixel;
+  if (d >= l.radius + soft) return 0.0;
+  const double edge = 1.0 - smoothstep(l.radius - soft, l.radius + soft, d);
+  const double q = d / l.radius;
+  const double q2 = q * q;
+  return edge * (0.85 + 0.35 * q2 * q2 * q2);
+}
+
+}  // namespace
+
+StreetPlate::StreetPlate(const StreetPlateSpec& spec) : spec_(spec) {
+  if (spec.width < 16 || spec.width > 16384 || spec.height < 16 || spec.height > 16384) {
+    throw ValueError(fmt::format("plate size {}x{} is outside 16x16 to 16384x16384 pixels",
+                                 spec.width, spec.height));
+  }
+}
+
+double StreetPlate::offset_x_px(std::int64_t frame) const {
+  return spec_.drift_x_px * static_cast<double>(frame - spec_.first_frame);
+}
+
+double StreetPlate::offset_y_px(std::int64_t frame) const {
+  return spec_.drift_y_px * static_cast<double>(frame - spec_.first_frame);
+}
+
+std::vector<BokehLight> StreetPlate::lights_between(double u0, double u1) const {
+  std::vector<BokehLight> out;
+  const auto first = static_cast<std::int64_t>(std::floor((u0 - kMaxLightReachU) / kLightCellU));
+  const auto last = static_cast<std::int64_t>(std::floor((u1 + kMaxLightReachU) / kLightCellU));
+  for (std::int64_t c = first; c <= last; ++c) lights_in_cell(spec_.seed, c, out);
+  return out;
+}
+
+PlateImage StreetPlate::render(std::int64_t frame) const {
+  const int w = spec_.width;
+  const int h = spec_.height;
+  const double scale = 1.0 / h;  // plate heights per pixel
+  const double ox = offset_x_px(frame);
+  const double oy = offset_y_px(frame);
+  const double u_lo = ox * scale;
+  const double u_hi = (w + ox) * scale;
+  const std::vector<BokehLight> lights = lights_between(u_lo, u_hi);
+  const std::vector<Building> far = buildings_between(spec_.seed, kFarLayer, u_lo, u_hi);
+  const std::vector<Building> near = buildings_between(spec_.seed, kNearLayer, u_lo, u_hi);
+  const double window_soft = 2.0 * scale;
+
+  PlateImage img;
+  img.width = w;
+  img.height = h;
+  img.rgb.assign(static_cast<std::size_t>(w) * h * 3, 0.0f);
+  tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+    std::vector<const BokehLight*> row_lights;
+    for (int j = rows.begin(); j != rows.end(); ++j) {
+      const double v = (j + 0.5 + oy) * scale;
+      row_lights.clear();
+      for (const BokehLight& l : lights) {
+        if (std::abs(v - l.v) < (l.radius * 1.06 + scale) * l.stretch_v) row_lights.push_back(&l);
+      }
+      for (int i = 0; i < w; ++i) {
+        const double u = (i + 0.5 + ox) * scale;
+        Rgb c = v < kHorizonV ? sky(v) : street(v);
+        const auto pick = [u, v](const std::vector<Building>& row,
+                                 const BuildingLayer& layer) -> const Building* {
+          const auto cell = static_cast<std::int64_t>(std::floor(u / layer.cell_u));
+          const std::size_t k = static_cast<std::size_t>(cell - row.front().cell);
+          if (k >= row.size()) return nullptr;
+          const Building& b = row[k];
+          return (u >= b.u0 && u < b.u1 && v >= b.v_top && v < kHorizonV) ? &b : nullptr;
+        };
+        if (const Building* b = pick(near, kNearLayer)) {
+          c = shade_building(spec_.seed, kNearLayer, *b, u, v, window_soft);
+        } else if (const Building* fb = pick(far, kFarLayer)) {
+          c = shade_building(spec_.seed, kFarLayer, *fb, u, v, window_soft);
+        }
+        float* px = img.pixel(i, j);
+        px[0] = c.r;
+        px[1] = c.g;
+        px[2] = c.b;
+        for (const BokehLight* l : row_lights) {
+          const double k = disc_weight(*l, u - l->u, v - l->v, scale);
+          if (k <= 0.0) continue;
+          px[0] += static_cast<float>(k * l->rgb[0]);
+          px[1] += static_cast<float>(k * l->rgb[1]);
+          px[2] += static_cast<float>(k * l->rgb[2]);
+        }
+      }
+    }
+  });
+  return img;
+}
+
+void write_plate_exr(const std::string& path, const PlateImage& image, std::int64_t frame,
+                     double fps) {
+  core::AtomicFile file(path);
+  const int w = image.width;
+  const int h = image.height;
+  std::vector<Imath::half> pixels(image.rgb.size());
+  tbb::parallel_for(std::size_t{0}, pixels.size(),
+                    [&](std::size_t k) { pixels[k] = Imath::half(image.rgb[k]); });
+  try {
+    Imf::Header header(w, h);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    for (const char* name : {"R", "G", "B"})
+      header.channels().insert(name, Imf::Channel(Imf::HALF));
+    // ACES AP1 primaries with the ACES white point (SMPTE ST 2065-1 / S-2014-004).
+    Imf::addChromaticities(header, Imf::Chromaticities({0.713f, 0.293f}, {0.165f, 0.830f},
+                                                       {0.128f, 0.044f}, {0.32168f, 0.33767f}));
+    header.insert("oiio:ColorSpace", Imf::StringAttribute(kStreetPlateColorspace));
+    Imf::addFramesPerSecond(header, Imf::Rational(static_cast<int>(std::lround(fps * 1000)), 1000));
+    header.insert("rivulet/frame", Imf::IntAttribute(static_cast<int>(frame)));
+    Imf::FrameBuffer fb;
+    const std::size_t xs = 3 * sizeof(Imath::half);
+    const std::size_t ys = xs * static_cast<std::size_t>(w);
+    char* base = reinterpret_cast<char*>(pixels.data());
+    fb.insert("R", Imf::Slice(Imf::HALF, base, xs, ys));
+    fb.insert("G", Imf::Slice(Imf::HALF, base + sizeof(Imath::half), xs, ys));
+    fb.insert("B", Imf::Slice(Imf::HALF, base + 2 * sizeof(Imath::half), xs, ys));
+    Imf::OutputFile out(file.temp_path().c_str(), header);
+    out.setFrameBuffer(fb);
+    out.writePixels(h);
+  } catch (const std::exception& e) {
+    throw IoError(fmt::format("writing plate {}: {}", path, e.what()));
+  }
+  file.commit();
+}
+
+}  // namespace rivulet::comp
