@@ -18,8 +18,15 @@ function(rivulet_test_module name)
     RIVULET_SHARED_DIR="${RIVULET_SHARED_DIR}"
     RIVULET_BINARY="$<TARGET_FILE:rivulet>"
     RIVULET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Tests whose name starts with Long (suite or test, e.g. DemoLong.*, X.LongRun) are demo-like
+  # or slow: they get the label `long`, which the sanitizer run leaves out (ctest -LE long).
   gtest_discover_tests(rivulet_${name}_tests DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "-Long*:*.Long*"
                        PROPERTIES ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1")
+  gtest_discover_tests(rivulet_${name}_tests DISCOVERY_TIMEOUT 60
+                       TEST_FILTER "Long*:*.Long*"
+                       PROPERTIES LABELS long
+                                  ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1")
 endfunction()
 
 rivulet_test_module(core rivulet::core)

@@ -30,10 +30,11 @@ namespace {
 
 // Scene layout, in plate heights (v down from the top of the frame).
 constexpr double kHorizonV = 0.62;
-constexpr double kLightCellU = 0.15;
-constexpr double kMaxLightReachU = 0.075;  // largest disc radius plus its soft edge
-constexpr double kReflectionStretch = 2.5;
-constexpr double kReflectionGain = 0.15;
+constexpr double kLightCellU = 0.22;
+constexpr double kMaxLightReachU = 0.11;  // largest disc radius plus its soft edge
+constexpr double kReflectionStretch = 2.2;
+constexpr double kReflectionGain = 0.06;
+constexpr double kReflectionSoftness = 0.45;
 
 struct Rgb {
   float r, g, b;
@@ -70,12 +71,14 @@ struct BuildingLayer {
   double min_glow, max_glow;
 };
 
-constexpr BuildingLayer kFarLayer{kFarBuildings, 0.22,  0.22,  0.48, {0.006f, 0.007f, 0.011f},
-                                  0.028,         0.036, 0.016, 0.02, 0.3,
-                                  0.04,          0.35};
-constexpr BuildingLayer kNearLayer{kNearBuildings, 0.45,  0.3,   0.6,   {0.011f, 0.009f, 0.008f},
-                                   0.06,           0.075, 0.034, 0.044, 0.4,
-                                   0.15,           1.4};
+// clang-format off
+//                                 stream          cell   height       facade (ACEScg)
+//                                 window pitch    window size     lit   glow range
+constexpr BuildingLayer kFarLayer{kFarBuildings,  0.22,  0.22, 0.48, {0.022f, 0.026f, 0.04f},
+                                  0.028, 0.036,   0.016, 0.02,    0.3,  0.06, 0.4};
+constexpr BuildingLayer kNearLayer{kNearBuildings, 0.45, 0.3, 0.6,   {0.035f, 0.03f, 0.028f},
+                                   0.06, 0.075,   0.034, 0.044,   0.4,  0.2, 1.6};
+// clang-format on
 
 struct Building {
   std::int64_t cell = 0;
@@ -139,15 +142,15 @@ Rgb shade_building(std::uint64_t seed, const BuildingLayer& layer, const Buildin
 
 Rgb sky(double v) {
   const double t = std::clamp(v / kHorizonV, 0.0, 1.0);
-  const double k = t * t;
-  return {static_cast<float>(0.004 + k * 0.031), static_cast<float>(0.006 + k * 0.016),
-          static_cast<float>(0.018 - k * 0.004)};
+  const double k = t * t;  // city glow near the horizon
+  return {static_cast<float>(0.012 + k * 0.07), static_cast<float>(0.014 + k * 0.04),
+          static_cast<float>(0.03 + k * 0.012)};
 }
 
 Rgb street(double v) {
   const double t = std::clamp((v - kHorizonV) / (1.0 - kHorizonV), 0.0, 1.0);
-  return {static_cast<float>(0.010 - 0.004 * t), static_cast<float>(0.008 - 0.003 * t),
-          static_cast<float>(0.008 - 0.002 * t)};
+  return {static_cast<float>(0.05 - 0.025 * t), static_cast<float>(0.042 - 0.02 * t),
+          static_cast<float>(0.04 - 0.017 * t)};
 }
 
 double log_uniform(core::Rng& rng, double lo, double hi) {
@@ -168,6 +171,7 @@ void add_light(std::vector<BokehLight>& out, double u, double v, double radius, 
   BokehLight r = l;  // the reflection on the wet street
   r.v = ground_v + 0.5 * (ground_v - v);
   r.stretch_v = kReflectionStretch;
+  r.softness = kReflectionSoftness;
   for (float& x : r.rgb) x *= static_cast<float>(kReflectionGain);
   out.push_back(r);
 }
@@ -176,34 +180,34 @@ void lights_in_cell(std::uint64_t seed, std::int64_t cell, std::vector<BokehLigh
   core::Rng rng = cell_rng(seed, kLights, cell);
   const double left = static_cast<double>(cell) * kLightCellU;
   auto at_u = [&] { return left + rng.uniform(0.0, kLightCellU); };
-  if (rng.uniform() < 0.7) {  // a street lamp
+  if (rng.uniform() < 0.55) {  // a street lamp
     const double u = at_u();
-    const double v = rng.uniform(0.30, 0.42);
-    const Rgb c = rng.uniform() < 0.6 ? kSodium * log_uniform(rng, 6.0, 16.0)
-                                      : kLedWhite * log_uniform(rng, 5.0, 12.0);
-    add_light(out, u, v, rng.uniform(0.035, 0.06), c, 0.72);
+    const double v = rng.uniform(0.28, 0.4);
+    const Rgb c = rng.uniform() < 0.6 ? kSodium * log_uniform(rng, 5.0, 14.0)
+                                      : kLedWhite * log_uniform(rng, 4.0, 10.0);
+    add_light(out, u, v, rng.uniform(0.04, 0.07), c, 0.72);
   }
-  if (rng.uniform() < 0.5) {  // a car: a pair of head- or tail-lights
+  if (rng.uniform() < 0.45) {  // a car: a pair of head- or tail-lights
     const double u = at_u();
-    const double v = rng.uniform(0.66, 0.72);
-    const double radius = rng.uniform(0.025, 0.04);
+    const double v = rng.uniform(0.66, 0.7);
+    const double radius = rng.uniform(0.022, 0.034);
     const bool coming = rng.uniform() < 0.5;
     const Rgb c =
-        coming ? kHeadlight * log_uniform(rng, 8.0, 20.0) : kTaillight * log_uniform(rng, 3.0, 8.0);
-    const double spacing = rng.uniform(2.2, 2.8) * radius;
-    add_light(out, u, v, radius, c, 0.74);
-    add_light(out, u + spacing, v, radius, c, 0.74);
+        coming ? kHeadlight * log_uniform(rng, 6.0, 16.0) : kTaillight * log_uniform(rng, 2.0, 5.0);
+    const double spacing = rng.uniform(2.4, 3.2) * radius;
+    add_light(out, u, v, radius, c, 0.8);
+    add_light(out, u + spacing, v, radius, c, 0.8);
   }
-  const int signs = 1 + static_cast<int>(rng.next_u64() % 2);
-  for (int k = 0; k < signs; ++k) {  // shop signs and lit doorways
+  if (rng.uniform() < 0.7) {  // a shop sign or a lit doorway
     const double u = at_u();
-    const Rgb c = kSignColours[rng.next_u64() % 4] * log_uniform(rng, 0.8, 4.0);
-    add_light(out, u, rng.uniform(0.48, 0.62), rng.uniform(0.02, 0.05), c, 0.0);
+    const Rgb c = kSignColours[rng.next_u64() % 4] * log_uniform(rng, 0.4, 2.5);
+    add_light(out, u, rng.uniform(0.5, 0.62), rng.uniform(0.025, 0.05), c, 0.0);
   }
-  for (int k = 0; k < 2; ++k) {  // far-away small lights
+  const int small = 1 + static_cast<int>(rng.next_u64() % 3);
+  for (int k = 0; k < small; ++k) {  // far-away small lights
     const double u = at_u();
-    const Rgb c = kSignColours[3] * log_uniform(rng, 1.0, 5.0);
-    add_light(out, u, rng.uniform(0.5, 0.6), rng.uniform(0.008, 0.015), c, 0.0);
+    const Rgb c = kSignColours[3] * log_uniform(rng, 0.5, 3.0);
+    add_light(out, u, rng.uniform(0.52, 0.61), rng.uniform(0.008, 0.014), c, 0.0);
   }
 }
 
@@ -212,7 +216,7 @@ void lights_in_cell(std::uint64_t seed, std::int64_t cell, std::vector<BokehLigh
 double disc_weight(const BokehLight& l, double du, double dv, double pixel) {
   const double dvs = dv / l.stretch_v;
   const double d = std::sqrt(du * du + dvs * dvs);
-  const double soft = 0.05 * l.radius + pixel;
+  const double soft = l.softness * l.radius + pixel;
   if (d >= l.radius + soft) return 0.0;
   const double edge = 1.0 - smoothstep(l.radius - soft, l.radius + soft, d);
   const double q = d / l.radius;
@@ -256,20 +260,15 @@ PlateImage StreetPlate::render(std::int64_t frame) const {
   const std::vector<BokehLight> lights = lights_between(u_lo, u_hi);
   const std::vector<Building> far = buildings_between(spec_.seed, kFarLayer, u_lo, u_hi);
   const std::vector<Building> near = buildings_between(spec_.seed, kNearLayer, u_lo, u_hi);
-  const double window_soft = 2.0 * scale;
+  const double window_soft = 3.5 * scale;  // the street is out of focus
 
   PlateImage img;
   img.width = w;
   img.height = h;
   img.rgb.assign(static_cast<std::size_t>(w) * h * 3, 0.0f);
   tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
-    std::vector<const BokehLight*> row_lights;
     for (int j = rows.begin(); j != rows.end(); ++j) {
       const double v = (j + 0.5 + oy) * scale;
-      row_lights.clear();
-      for (const BokehLight& l : lights) {
-        if (std::abs(v - l.v) < (l.radius * 1.06 + scale) * l.stretch_v) row_lights.push_back(&l);
-      }
       for (int i = 0; i < w; ++i) {
         const double u = (i + 0.5 + ox) * scale;
         Rgb c = v < kHorizonV ? sky(v) : street(v);
@@ -290,12 +289,25 @@ PlateImage StreetPlate::render(std::int64_t frame) const {
         px[0] = c.r;
         px[1] = c.g;
         px[2] = c.b;
-        for (const BokehLight* l : row_lights) {
-          const double k = disc_weight(*l, u - l->u, v - l->v, scale);
+      }
+      // Each disc adds to the pixels of this row it can reach, in the lights' fixed order, so
+      // a pixel's sum does not depend on which lights are in view.
+      for (const BokehLight& l : lights) {
+        const double reach = l.radius * (1.0 + l.softness) + 2.0 * scale;
+        const double dv = (v - l.v) / l.stretch_v;
+        if (std::abs(dv) >= reach) continue;
+        const double half_width = std::sqrt(reach * reach - dv * dv);
+        const int i0 = std::max(0, static_cast<int>(std::floor((l.u - half_width) / scale - ox)));
+        const int i1 =
+            std::min(w - 1, static_cast<int>(std::ceil((l.u + half_width) / scale - ox)));
+        for (int i = i0; i <= i1; ++i) {
+          const double u = (i + 0.5 + ox) * scale;
+          const double k = disc_weight(l, u - l.u, v - l.v, scale);
           if (k <= 0.0) continue;
-          px[0] += static_cast<float>(k * l->rgb[0]);
-          px[1] += static_cast<float>(k * l->rgb[1]);
-          px[2] += static_cast<float>(k * l->rgb[2]);
+          float* px = img.pixel(i, j);
+          px[0] += static_cast<float>(k * l.rgb[0]);
+          px[1] += static_cast<float>(k * l.rgb[1]);
+          px[2] += static_cast<float>(k * l.rgb[2]);
         }
       }
     }

@@ -43,6 +43,7 @@ struct BokehLight {
   double v = 0;
   double radius = 0;         ///< of the disc
   double stretch_v = 1;      ///< vertical elongation (reflections on the wet street)
+  double softness = 0.05;    ///< width of the soft edge, as a fraction of the radius
   float rgb[3] = {0, 0, 0};  ///< radiance at the disc's centre, ACEScg
 };
 

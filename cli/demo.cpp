@@ -1,0 +1,308 @@
+// `rivulet demo`: the first five minutes. Renders the procedural night-street plate, writes a
+// config extending the `aged-window` preset with rain, then runs the real workflow as child
+// processes of this same executable, without a shell: `rivulet sim` (AOV EXRs and VDBs),
+// `rivulet comp` (refract, trails) and `rivulet review` (JPEGs through an OCIO display/view,
+// a contact sheet, an MP4 when ffmpeg is installed). At the end it prints the time of each
+// stage, what it wrote where, and the commands it ran, so the newcomer can redo each by hand.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <oneapi/tbb/parallel_for.h>
+
+#include "cli/child_process.h"
+#include "cli/command.h"
+#include "rivulet/comp/street_plate.h"
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/error.h"
+
+namespace rivulet::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DemoOptions {
+  std::string out_dir = "demo-out";
+  int frames = 48;
+  std::string resolution = "1280x720";
+  std::uint64_t seed = 7;
+  double rain_mm_h = 40.0;
+  bool no_movie = false;
+};
+
+// One step of the demo, as it is reported at the end.
+struct Stage {
+  std::string name;
+  double seconds = 0;
+  std::vector<std::string> argv;  // empty for steps done inside this process
+  std::string wrote;
+};
+
+struct Resolution {
+  int width = 0;
+  int height = 0;
+};
+
+Resolution parse_resolution(const std::string& text) {
+  Resolution r;
+  char x = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &r.width, &x, &r.height, &rest) != 3 ||
+      (x != 'x' && x != 'X') || r.width < 64 || r.height < 64 || r.width > 8192 ||
+      r.height > 8192) {
+    throw UsageError(fmt::format(
+        "--resolution '{}' is not WIDTHxHEIGHT with each side 64 to 8192 (e.g. 1280x720)", text));
+  }
+  return r;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::size_t count_files(const fs::path& dir, const std::string& ext) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ext) ++n;
+  }
+  return n;
+}
+
+bool has_command(const std::string& name) {
+  for (const auto& entry : registered_commands()) {
+    if (entry.first == name) return true;
+  }
+  return false;
+}
+
+class DemoRun {
+ public:
+  DemoRun(const DemoOptions& options, const CommonOptions& common)
+      : options_(options), common_(common), res_(parse_resolution(options.resolution)) {
+    if (options.frames < 1 || options.frames > 10000) {
+      throw UsageError(fmt::format("--frames {} is outside 1 to 10000", options.frames));
+    }
+    if (!(options.rain_mm_h >= 0.0 && options.rain_mm_h <= 500.0)) {
+      throw UsageError(fmt::format("--rain-mm-h {} is outside 0 to 500", options.rain_mm_h));
+    }
+    out_ = fs::path(options.out_dir);
+    frames_ = fmt::format("1-{}", options.frames);
+  }
+
+  void run() {
+    make_folders();
+    render_plate();
+    write_config();
+    run_sim();
+    run_comp();
+    run_review();
+    report();
+  }
+
+ private:
+  std::string path(const std::string& relative) const { return (out_ / relative).string(); }
+
+  void say(const std::string& line) const {
+    if (!common_.quiet) std::cout << line << std::endl;
+  }
+
+  void make_folders() {
+    std::error_code ec;
+    for (const char* sub : {"plate", "aov", "vdb", "comp", "review"}) {
+      fs::create_directories(out_ / sub, ec);
+      if (ec) {
+        throw IoError(fmt::format("demo: cannot create folder {}: {}", path(sub), ec.message()));
+      }
+    }
+    core::check_writable(path("plate/street.0001.exr"));
+  }
+
+  void render_plate() {
+    const auto start = std::chrono::steady_clock::now();
+    say(fmt::format("== plate: {} frames of a night street, {}x{}, scene-linear ACEScg",
+                    options_.frames, res_.width, res_.height));
+    comp::StreetPlateSpec spec;
+    spec.width = res_.width;
+    spec.height = res_.height;
+    spec.seed = options_.seed;
+    spec.drift_x_px = 2.0 * res_.height / 720.0;
+    spec.drift_y_px = 0.0;
+    const comp::StreetPlate plate(spec);
+    tbb::parallel_for(1, options_.frames + 1, [&](int frame) {
+      comp::write_plate_exr(path(fmt::format("plate/street.{:04d}.exr", frame)),
+                            plate.render(frame), frame);
+    });
+    stages_.push_back({"plate",
+                       seconds_since(start),
+                       {},
+                       fmt::format("{} EXR  {}", count_files(out_ / "plate", ".exr"),
+                                   path("plate/street.####.exr"))});
+  }
+
+  void write_config() {
+    const double width_m = 0.32;
+    const double height_m = width_m * res_.height / res_.width;
+    const std::string yaml = fmt::format(
+        "# Written by `rivulet demo`: the aged-window preset with rain, on a pane of the\n"
+        "# plate's shape. Edit it and rerun the commands the demo printed.\n"
+        "extends: aged-window\n"
+        "seed: {}\n"
+        "time: {{ fps: 24, start_frame: 1 }}\n"
+        "pane: {{ width_m: {:.4f}, height_m: {:.4f} }}\n"
+        "rain: {{ rate_mm_h: {} }}\n",
+        options_.seed, width_m, height_m, options_.rain_mm_h);
+    core::write_file_atomically(path("demo.yaml"), yaml);
+    stages_.push_back({"config", 0.0, {}, path("demo.yaml") + "  (aged-window + rain)"});
+  }
+
+  // Runs `rivulet ARGS...` as a child of this executable and records it as a stage.
+  void run_rivulet(const std::string& name, std::vector<std::string> args,
+                   const std::string& wrote_dir, const std::string& wrote_ext,
+                   const std::string& wrote_pattern) {
+    std::vector<std::string> argv{"rivulet"};
+    if (common_.threads > 0) {
+      argv.push_back("--threads");
+      argv.push_back(std::to_string(common_.threads));
+    }
+    if (common_.quiet) argv.push_back("-q");
+    argv.insert(argv.end(), args.begin(), args.end());
+    if (!has_command(name)) {
+      say(fmt::format("== {}: skipped, this build of rivulet has no `{}` command yet", name, name));
+      skipped_.push_back(name);
+      return;
+    }
+    say(fmt::format("== {}: {}", name, shell_quote(argv)));
+    const auto start = std::chrono::steady_clock::now();
+    const int rc = run_child(self_executable(), argv);
+    if (rc != 0) {
+      throw Error(fmt::format("demo: step '{}' failed (exit status {}); the command was:\n  {}",
+                              name, rc, shell_quote(argv)));
+    }
+    Stage stage{name, seconds_since(start), argv, ""};
+    if (!wrote_dir.empty()) {
+      stage.wrote = fmt::format("{} {}  {}", count_files(out_ / wrote_dir, wrote_ext),
+                                wrote_ext.substr(1), wrote_pattern);
+    }
+    stages_.push_back(stage);
+  }
+
+  void run_sim() {
+    run_rivulet("sim",
+                {"sim", "--config", path("demo.yaml"), "--frames", frames_, "--aov",
+                 path("aov/drops.####.exr"), "--vdb", path("vdb/drops.####.vdb"), "--resolution",
+                 options_.resolution},
+                "aov", ".exr", path("aov/drops.####.exr"));
+  }
+
+  void run_comp() {
+    run_rivulet("comp",
+                {"comp", "--plate", path("plate/street.####.exr"), "--plate-colorspace",
+                 comp::kStreetPlateColorspace, "--aov", path("aov/drops.####.exr"), "--mode",
+                 "refract", "--trails", "12", "--frames", frames_, "--out",
+                 path("comp/wet.####.exr"), "--out-colorspace", "ACEScg"},
+                "comp", ".exr", path("comp/wet.####.exr"));
+  }
+
+  void run_review() {
+    std::vector<std::string> args{"review",
+                                  "--in",
+                                  path("comp/wet.####.exr"),
+                                  "--in-colorspace",
+                                  "ACEScg",
+                                  "--display",
+                                  "sRGB - Display",
+                                  "--view",
+                                  "ACES 1.0 - SDR Video",
+                                  "--out",
+                                  path("review/wet.####.jpg"),
+                                  "--contact-sheet",
+                                  path("review/contact-sheet.png")};
+    if (!options_.no_movie && !find_in_path("ffmpeg").empty()) {
+      args.push_back("--movie");
+      args.push_back(path("review/wet.mp4"));
+    }
+    run_rivulet("review", args, "review", ".jpg", path("review/wet.####.jpg"));
+  }
+
+  void report() const {
+    double total = 0;
+    for (const Stage& s : stages_) total += s.seconds;
+    nlohmann::json json{{"command", "demo"},         {"out", out_.string()},
+                        {"frames", options_.frames}, {"resolution", options_.resolution},
+                        {"total_s", total},          {"skipped", skipped_}};
+    for (const Stage& s : stages_) {
+      json["stages"].push_back({{"name", s.name},
+                                {"seconds", s.seconds},
+                                {"wrote", s.wrote},
+                                {"command", s.argv.empty() ? "" : shell_quote(s.argv)}});
+    }
+    write_json_summary(common_, json);
+    if (common_.quiet) return;
+    std::cout << fmt::format("\nrivulet demo: {} frames at {} in {:.1f} s\n", options_.frames,
+                             options_.resolution, total);
+    for (const Stage& s : stages_) {
+      std::cout << fmt::format("  {:<7} {:>6.1f} s   {}\n", s.name, s.seconds, s.wrote);
+    }
+    if (has_stage("review")) {
+      std::cout << fmt::format("  also: {}", path("review/contact-sheet.png"));
+      if (fs::exists(out_ / "review/wet.mp4")) std::cout << ", " << path("review/wet.mp4");
+      std::cout << "\n";
+    }
+    for (const std::string& s : skipped_) {
+      std::cout << fmt::format("  {:<7} skipped (no `rivulet {}` in this build)\n", s, s);
+    }
+    std::cout << "\nTo redo each step by hand:\n";
+    for (const Stage& s : stages_) {
+      if (!s.argv.empty()) std::cout << "  " << shell_quote(s.argv) << "\n";
+    }
+    std::cout.flush();
+  }
+
+  bool has_stage(const std::string& name) const {
+    for (const Stage& s : stages_) {
+      if (s.name == name) return true;
+    }
+    return false;
+  }
+
+  DemoOptions options_;
+  const CommonOptions& common_;
+  Resolution res_;
+  fs::path out_;
+  std::string frames_;
+  std::vector<Stage> stages_;
+  std::vector<std::string> skipped_;
+};
+
+void setup_demo(CLI::App& app, CommonOptions& common) {
+  auto options = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo",
+      "Rain on a window over a night street, end to end: a procedural plate, the aged-window "
+      "preset with rain, sim, comp and review; prints the commands it ran");
+  cmd->add_option("--out", options->out_dir, "Folder for everything the demo writes")
+      ->capture_default_str();
+  cmd->add_option("--frames", options->frames, "Number of frames (1 to 10000)")
+      ->capture_default_str();
+  cmd->add_option("--resolution", options->resolution, "Plate and AOV size, WIDTHxHEIGHT")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the plate and the simulation")
+      ->capture_default_str();
+  cmd->add_option("--rain-mm-h", options->rain_mm_h, "Rain rate in mm/h (0 to 500)")
+      ->capture_default_str();
+  cmd->add_flag("--no-movie", options->no_movie, "No MP4, even where ffmpeg is installed");
+  cmd->callback([options, &common] { DemoRun(*options, common).run(); });
+}
+
+RIVULET_COMMAND("demo", setup_demo);
+
+}  // namespace
+}  // namespace rivulet::cli
