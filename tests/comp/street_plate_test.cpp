@@ -13,6 +13,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "rivulet/color/primaries.h"
 #include "rivulet/core/error.h"
 
 namespace rivulet::comp {
@@ -135,6 +136,18 @@ TEST(StreetPlate, RefusesAbsurdSizes) {
   EXPECT_THROW(StreetPlate{spec}, ValueError);
   spec.width = 100000;
   EXPECT_THROW(StreetPlate{spec}, ValueError);
+}
+
+TEST(StreetPlate, RecordedPrimariesAreThoseOfAcesCgInTheProjectConfig) {
+  const auto colors =
+      color::ColorSystem::load_file(std::string(RIVULET_SOURCE_DIR) + "/config/ocio/config.ocio");
+  const float* xy = kStreetPlateChromaticities;
+  const color::Chromaticities declared{
+      {xy[0], xy[1]}, {xy[2], xy[3]}, {xy[4], xy[5]}, {xy[6], xy[7]}};
+  const auto mismatch = color::chromaticities_mismatch(colors, kStreetPlateColorspace, declared);
+  EXPECT_FALSE(mismatch.has_value()) << *mismatch;
+  // The check can fail: the same primaries contradict Rec.709.
+  EXPECT_TRUE(color::chromaticities_mismatch(colors, "Linear Rec.709 (sRGB)", declared));
 }
 
 class StreetPlateExr : public ::testing::Test {

@@ -328,9 +328,9 @@ void write_plate_exr(const std::string& path, const PlateImage& image, std::int6
     header.compression() = Imf::ZIP_COMPRESSION;
     for (const char* name : {"R", "G", "B"})
       header.channels().insert(name, Imf::Channel(Imf::HALF));
-    // ACES AP1 primaries with the ACES white point (SMPTE ST 2065-1 / S-2014-004).
-    Imf::addChromaticities(header, Imf::Chromaticities({0.713f, 0.293f}, {0.165f, 0.830f},
-                                                       {0.128f, 0.044f}, {0.32168f, 0.33767f}));
+    const float* xy = kStreetPlateChromaticities;
+    Imf::addChromaticities(header, Imf::Chromaticities({xy[0], xy[1]}, {xy[2], xy[3]},
+                                                       {xy[4], xy[5]}, {xy[6], xy[7]}));
     header.insert("oiio:ColorSpace", Imf::StringAttribute(kStreetPlateColorspace));
     Imf::addFramesPerSecond(header, Imf::Rational(static_cast<int>(std::lround(fps * 1000)), 1000));
     header.insert("rivulet/frame", Imf::IntAttribute(static_cast<int>(frame)));

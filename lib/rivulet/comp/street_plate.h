@@ -76,5 +76,9 @@ void write_plate_exr(const std::string& path, const PlateImage& image, std::int6
 
 /// Name of the colour space the plate is in (the `--plate-colorspace` to give `rivulet comp`).
 inline constexpr const char* kStreetPlateColorspace = "ACEScg";
+/// CIE xy of its red, green, blue primaries and white, as written to `chromaticities`: ACES AP1
+/// with the ACES white point (SMPTE ST 2065-1, Academy S-2014-004).
+inline constexpr float kStreetPlateChromaticities[8] = {0.713f, 0.293f, 0.165f,   0.830f,
+                                                        0.128f, 0.044f, 0.32168f, 0.33767f};
 
 }  // namespace rivulet::comp
