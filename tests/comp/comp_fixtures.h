@@ -27,13 +27,13 @@ inline ImageRgba gradient_plate(int width, int height) {
 /// One spherical cap of base radius `a_m` and contact angle `theta_deg` centred at pane point
 /// (cx, cy), on the given side, rasterised into texels (hard edge).
 inline void add_cap(WaterField& field, double cx, double cy, double a_m, double theta_deg,
-                    DropsSide side) {
+                    field::DropsFace side) {
   const double theta = theta_deg * M_PI / 180.0;
   const double radius = a_m / std::sin(theta);
   const double centre_below = radius * std::cos(theta);  // sphere centre below the glass face
   const double tw = field.pane_width_m() / field.width();
   const double th = field.pane_height_m() / field.height();
-  const double sign = side == DropsSide::far_side ? -1.0 : 1.0;
+  const double sign = side == field::DropsFace::Far ? -1.0 : 1.0;
   for (int j = 0; j < field.height(); ++j) {
     for (int i = 0; i < field.width(); ++i) {
       const double x = (i + 0.5) * tw, y = field.pane_height_m() - (j + 0.5) * th;
@@ -50,7 +50,7 @@ inline void add_cap(WaterField& field, double cx, double cy, double a_m, double 
   }
 }
 
-inline GlassSpec glass(double w, double h, DropsSide side = DropsSide::far_side) {
+inline GlassSpec glass(double w, double h, field::DropsFace side = field::DropsFace::Far) {
   GlassSpec g;
   g.pane_width_m = w;
   g.pane_height_m = h;

@@ -69,7 +69,7 @@ TEST(PaneGeometry, CircleOfConfusionThinLens) {
 }
 
 TEST(PaneGeometry, ParsesNames) {
-  EXPECT_EQ(parse_drops_side("near"), DropsSide::near_side);
+  EXPECT_EQ(parse_drops_side("near"), field::DropsFace::Near);
   EXPECT_THROW(parse_drops_side("inside"), ValueError);
   EXPECT_EQ(parse_fit_mode("stretch"), FitMode::stretch);
   EXPECT_THROW(parse_fit_mode("crop"), ValueError);

@@ -24,7 +24,7 @@ CompMode parse_comp_mode(const std::string& text);
 /// The trace of one pixel.
 struct DropSample {
   bool wet = false;         ///< the ray passed through water
-  Vec2 sample_px;           ///< pixel coordinate of the plate it sees
+  Vec2 sample_px{0, 0};     ///< pixel coordinate of the plate it sees
   float transmittance = 1;  ///< light through, relative to clean glass (0 on TIR)
   float reflectance = 0;    ///< Fresnel reflectance of the environment towards the camera
   float highlight = 0;      ///< specular highlight of the light (a multiple of its intensity)

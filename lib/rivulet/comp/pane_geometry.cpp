@@ -9,14 +9,10 @@
 
 namespace rivulet::comp {
 
-DropsSide parse_drops_side(const std::string& text) {
-  if (text == "far") return DropsSide::far_side;
-  if (text == "near") return DropsSide::near_side;
+field::DropsFace parse_drops_side(const std::string& text) {
+  if (text == "far") return field::DropsFace::Far;
+  if (text == "near") return field::DropsFace::Near;
   throw ValueError(fmt::format("drops side '{}' is not one of: far, near", text));
-}
-
-std::string to_string(DropsSide side) {
-  return side == DropsSide::far_side ? "far" : "near";
 }
 
 FitMode parse_fit_mode(const std::string& text) {

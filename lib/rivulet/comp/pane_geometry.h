@@ -12,19 +12,18 @@
 #include <Imath/ImathVec.h>
 
 #include "rivulet/comp/optics.h"
+#include "rivulet/field/aov_frame.h"
 
 namespace rivulet::comp {
 
 using Vec2 = Imath::V2d;
 
-enum class DropsSide { far_side, near_side };
 /// How a pane whose aspect differs from the frame's is fitted: `none` allows at most 1 %
 /// difference (then the pane is stretched onto the frame).
 enum class FitMode { none, width, height, stretch };
 
 /// "far"/"near" (as in the AOV header attribute rivulet/dropsSide); ValueError otherwise.
-DropsSide parse_drops_side(const std::string& text);
-std::string to_string(DropsSide side);
+field::DropsFace parse_drops_side(const std::string& text);
 /// "width"/"height"/"stretch"; ValueError otherwise.
 FitMode parse_fit_mode(const std::string& text);
 
@@ -38,7 +37,7 @@ struct CameraSpec {
 struct GlassSpec {
   double pane_width_m = 0, pane_height_m = 0;
   double thickness_m = 0.005;
-  DropsSide side = DropsSide::far_side;
+  field::DropsFace side = field::DropsFace::Far;
 };
 
 class PaneGeometry {
@@ -77,7 +76,7 @@ class PaneGeometry {
   CameraSpec camera_;
   double sx_m_ = 0, sy_m_ = 0;  ///< metres per pixel on the near face
   double x0_m_ = 0, y0_m_ = 0;  ///< pane point of the display window's top-left corner
-  Vec3 camera_pos_;
+  Vec3 camera_pos_{0, 0, 0};
 };
 
 }  // namespace rivulet::comp

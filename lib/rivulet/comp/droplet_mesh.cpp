@@ -1,0 +1,130 @@
+// Level set -> mesh (OpenVDB volumeToMesh) -> Embree 3 scene. See droplet_mesh.h.
+#include "rivulet/comp/droplet_mesh.h"
+
+#include <cmath>
+#include <limits>
+
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/VolumeToMesh.h>
+
+#include "rivulet/core/error.h"
+
+namespace rivulet::comp {
+
+struct DropletMesh::Embree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  ~Embree() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z)
+    : embree_(std::make_unique<Embree>()) {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> tris;
+  std::vector<openvdb::Vec4I> quads;
+  openvdb::tools::volumeToMesh(grid, points, tris, quads, 0.0, 0.0, true);
+  const double voxel = grid.voxelSize()[0];
+  const std::size_t nv = points.size();
+  vertices_.resize(nv * 3);
+  normals_.resize(nv * 3);
+  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t i) {
+    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
+        sampler(grid.getConstAccessor(), grid.transform());
+    const openvdb::Vec3d p = points[i];
+    openvdb::Vec3d g;
+    for (int a = 0; a < 3; ++a) {
+      openvdb::Vec3d e(0.0);
+      e[a] = voxel;
+      g[a] = sampler.wsSample(p + e) - sampler.wsSample(p - e);
+    }
+    const double len = g.length();
+    if (len > 0) g /= len;
+    for (int a = 0; a < 3; ++a) {
+      vertices_[i * 3 + a] = static_cast<float>(p[a]);
+      normals_[i * 3 + a] = static_cast<float>(g[a]);
+    }
+  });
+  const double on_glass = 0.5 * voxel;
+  auto keep = [&](unsigned a, unsigned b, unsigned c) {
+    for (unsigned v : {a, b, c}) {
+      if (std::abs(points[v].z() - glass_face_z) > on_glass) return true;
+    }
+    return false;
+  };
+  triangles_.reserve((tris.size() + 2 * quads.size()) * 3);
+  auto add = [&](unsigned a, unsigned b, unsigned c) {
+    if (!keep(a, b, c)) return;
+    triangles_.insert(triangles_.end(), {a, b, c});
+  };
+  for (const auto& t : tris) add(t[0], t[1], t[2]);
+  for (const auto& q : quads) {
+    add(q[0], q[1], q[2]);
+    add(q[0], q[2], q[3]);
+  }
+
+  embree_->device = rtcNewDevice("threads=0");
+  if (!embree_->device) throw Error("Embree: could not create a device");
+  embree_->scene = rtcNewScene(embree_->device);
+  rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_MEDIUM);
+  if (!triangles_.empty()) {
+    RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(),
+                               0, 3 * sizeof(float), nv);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(),
+                               0, 3 * sizeof(unsigned), triangles_.size() / 3);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(embree_->scene, geom);
+    rtcReleaseGeometry(geom);
+  }
+  rtcCommitScene(embree_->scene);
+  if (rtcGetDeviceError(embree_->device) != RTC_ERROR_NONE) {
+    throw Error(
+        fmt::format("Embree: building the scene of {} triangles failed", triangles_.size() / 3));
+  }
+}
+
+DropletMesh::~DropletMesh() = default;
+
+std::optional<MeshHit> DropletMesh::intersect(const Vec3& origin, const Vec3& dir, double t_near,
+                                              double t_far) const {
+  if (triangles_.empty()) return std::nullopt;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = static_cast<float>(origin.x);
+  rh.ray.org_y = static_cast<float>(origin.y);
+  rh.ray.org_z = static_cast<float>(origin.z);
+  rh.ray.dir_x = static_cast<float>(dir.x);
+  rh.ray.dir_y = static_cast<float>(dir.y);
+  rh.ray.dir_z = static_cast<float>(dir.z);
+  rh.ray.tnear = static_cast<float>(t_near);
+  rh.ray.tfar = t_far < std::numeric_limits<float>::max() ? static_cast<float>(t_far)
+                                                          : std::numeric_limits<float>::infinity();
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.time = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(embree_->scene, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  const unsigned* tri = triangles_.data() + static_cast<std::size_t>(rh.hit.primID) * 3;
+  const float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+  Vec3 n(0, 0, 0);
+  for (int a = 0; a < 3; ++a) {
+    n[a] =
+        w * normals_[tri[0] * 3 + a] + u * normals_[tri[1] * 3 + a] + v * normals_[tri[2] * 3 + a];
+  }
+  if (!(n.length2() > 0)) n = Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  MeshHit hit;
+  hit.distance = rh.ray.tfar;
+  hit.normal = n.normalized();
+  return hit;
+}
+
+}  // namespace rivulet::comp

@@ -1,0 +1,47 @@
+/// @file droplet_mesh.h
+/// @brief The drops as a triangle mesh for ray tracing (DESIGN.md "Compositing" step 5,
+/// raytrace): the zero crossing of the `droplets` level set meshed with OpenVDB's volumeToMesh,
+/// with smooth normals from the level set's gradient, in an Embree 3 scene. Faces lying on the
+/// glass face (the caps' bases, where water meets glass) are left out: the glass is handled as
+/// an exact plane by the tracer.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <openvdb/openvdb.h>
+
+#include "rivulet/comp/optics.h"
+
+namespace rivulet::comp {
+
+struct MeshHit {
+  double distance = 0;   ///< along the ray
+  Vec3 normal{0, 0, 1};  ///< unit outward normal (water to air), interpolated
+};
+
+class DropletMesh {
+ public:
+  /// Meshes `grid` (a level set, world metres) and builds the Embree scene. `glass_face_z` is
+  /// the face the drops sit on (0 near side, -thickness far side).
+  DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z);
+  ~DropletMesh();
+  DropletMesh(const DropletMesh&) = delete;
+  DropletMesh& operator=(const DropletMesh&) = delete;
+
+  /// The nearest surface along `dir` from `origin` between t_near and t_far. Thread-safe.
+  std::optional<MeshHit> intersect(const Vec3& origin, const Vec3& dir, double t_near,
+                                   double t_far) const;
+  std::size_t triangle_count() const { return triangles_.size() / 3; }
+
+ private:
+  std::vector<float> vertices_;      ///< x, y, z per vertex
+  std::vector<float> normals_;       ///< x, y, z per vertex
+  std::vector<unsigned> triangles_;  ///< three vertex indices per triangle
+  struct Embree;
+  std::unique_ptr<Embree> embree_;
+};
+
+}  // namespace rivulet::comp

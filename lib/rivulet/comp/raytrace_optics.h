@@ -1,0 +1,33 @@
+/// @file raytrace_optics.h
+/// @brief `--mode raytrace`: camera rays through the exact glass slab (both faces) and the
+/// Embree mesh of the `droplets` level set, with Snell refraction, Fresnel losses, total
+/// internal reflection and a bounded number of bounces (the thesis's method 2, 17.2, done with a
+/// real ray tracer). The reference the analytic modes are checked against. Pixels where only
+/// trails (earlier frames' water) lie are shaded analytically, as in refract mode.
+#pragma once
+
+#include <memory>
+
+#include "rivulet/comp/droplet_mesh.h"
+#include "rivulet/comp/refract_optics.h"
+
+namespace rivulet::comp {
+
+class RaytraceOptics : public DropOptics {
+ public:
+  RaytraceOptics(const OpticsContext& context, std::shared_ptr<const DropletMesh> mesh,
+                 int max_bounces = 8);
+  DropSample trace(double px, double py) const override;
+
+ private:
+  DropSample trace_far(double px, double py) const;
+  DropSample trace_near(double px, double py) const;
+
+  OpticsContext context_;
+  std::shared_ptr<const DropletMesh> mesh_;
+  int max_bounces_;
+  RefractOptics analytic_;
+  Vec3 light_;
+};
+
+}  // namespace rivulet::comp
