@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "rivulet/comp/library_versions.h"
 #include "rivulet/core/atomic_file.h"
+#include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/version.h"
 
@@ -49,6 +50,36 @@ std::string join_args(int argc, char** argv) {
   return s;
 }
 
+// CLI11's message, but "unknown option '--x'" for an unknown option and, for a word that is no
+// command, "unknown command 'X'; did you mean 'Y'? (commands: ...)".
+std::string parse_error_text(const CLI::App& app, const CLI::ParseError& e) {
+  const std::vector<std::string> extras = app.remaining();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr || extras.empty() ||
+      extras.front().empty()) {
+    return e.what();
+  }
+  const std::string& word = extras.front();
+  if (word[0] == '-') {
+    return fmt::format("unknown option '{}'{}", word,
+                       app.get_subcommands().empty()
+                           ? ""
+                           : " for '" + app.get_subcommands().front()->get_name() + "'");
+  }
+  if (!app.get_subcommands().empty()) return e.what();
+  std::string text = fmt::format("unknown command '{}'", word);
+  std::vector<std::string> names;
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& [name, setup] : registered_commands()) {
+    names.push_back(name);
+    const std::size_t d = core::edit_distance(word, name);
+    if (d < best_distance) best = name, best_distance = d;
+  }
+  if (!best.empty()) text += fmt::format("; did you mean '{}'?", best);
+  if (!names.empty()) text += fmt::format(" (commands: {})", fmt::join(names, ", "));
+  return text;
+}
+
 }  // namespace
 
 int run(int argc, char** argv) {
@@ -65,7 +96,7 @@ int run(int argc, char** argv) {
   app.add_flag("-v,--verbose", common.verbosity, "More messages (repeat for more)");
   app.add_flag("-q,--quiet", common.quiet, "No progress and no summary");
   app.add_option("--threads", common.threads, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
   app.add_option("--json", common.json_path, "Write a machine-readable summary to FILE");
 
   auto& commands = registered_commands();
@@ -93,7 +124,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "rivulet ERROR: " << e.what() << "\n";
+    std::cerr << "rivulet ERROR: " << parse_error_text(app, e) << "\n";
     std::cerr << "usage: rivulet [OPTIONS] COMMAND [ARGS]  (rivulet --help lists the commands)\n";
     return e.get_exit_code() == 0 ? 2 : e.get_exit_code();
   } catch (const Error& e) {

@@ -101,21 +101,34 @@ TEST(Cli, HelpListsCommonOptions) {
 TEST(Cli, UnknownOptionFailsByName) {
   const Result r = run(rivulet("--no-such-option"));
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("--no-such-option"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rivulet ERROR: unknown option '--no-such-option'"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("usage: rivulet"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UnknownSubcommandFailsByName) {
   const Result r = run(rivulet("bogus-command"));
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("bogus-command"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rivulet ERROR: unknown command 'bogus-command'"), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("usage: rivulet"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MisspeltCommandIsSuggested) {
+  if (run(rivulet("--help")).output.find("\n  sim ") == std::string::npos) {
+    GTEST_SKIP() << "no sim command in this build yet";
+  }
+  const Result r = run(rivulet("sin"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("unknown command 'sin'; did you mean 'sim'?"), std::string::npos)
+      << r.output;
 }
 
 TEST(Cli, BadThreadsValueFails) {
   const Result r = run(rivulet("--threads -3"));
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--threads: Value -3 not in range 0 to 4096"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace
