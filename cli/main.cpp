@@ -68,13 +68,8 @@ std::string parse_error_text(const CLI::App& app, const CLI::ParseError& e) {
   if (!app.get_subcommands().empty()) return e.what();
   std::string text = fmt::format("unknown command '{}'", word);
   std::vector<std::string> names;
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  for (const auto& [name, setup] : registered_commands()) {
-    names.push_back(name);
-    const std::size_t d = core::edit_distance(word, name);
-    if (d < best_distance) best = name, best_distance = d;
-  }
+  for (const auto& [name, setup] : registered_commands()) names.push_back(name);
+  const std::string best = core::nearest_name(word, names);
   if (!best.empty()) text += fmt::format("; did you mean '{}'?", best);
   if (!names.empty()) text += fmt::format(" (commands: {})", fmt::join(names, ", "));
   return text;

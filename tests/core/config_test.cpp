@@ -360,5 +360,13 @@ TEST(EditDistance, Levenshtein) {
   EXPECT_EQ(edit_distance("same", "same"), 0u);
 }
 
+TEST(NearestName, OnlyWhenReasonablyClose) {
+  const std::vector<std::string> names{"sim", "comp", "demo", "info"};
+  EXPECT_EQ(nearest_name("sin", names), "sim");
+  EXPECT_EQ(nearest_name("compp", names), "comp");
+  EXPECT_EQ(nearest_name("render", names), "");
+  EXPECT_EQ(nearest_name("x", {}), "");
+}
+
 }  // namespace
 }  // namespace rivulet::core

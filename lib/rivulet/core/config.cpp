@@ -198,12 +198,7 @@ class ConfigLoader {
     std::sort(available.begin(), available.end());
     available.erase(std::unique(available.begin(), available.end()), available.end());
     std::string message = fmt::format("{}extends: no preset named '{}'", prefix_of(where), name);
-    std::string best;
-    std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
-    for (const auto& preset : available) {
-      const std::size_t d = edit_distance(name, preset);
-      if (d < best_distance) best_distance = d, best = preset;
-    }
+    const std::string best = nearest_name(name, available);
     if (!best.empty()) message += fmt::format("; did you mean '{}'?", best);
     message += fmt::format(" (looked for {}.yaml in: {})", name,
                            preset_dirs_.empty() ? std::string("no preset folders")
@@ -377,6 +372,16 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     }
   }
   return row[b.size()];
+}
+
+std::string nearest_name(const std::string& word, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& name : names) {
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_distance) best = name, best_distance = d;
+  }
+  return best;
 }
 
 }  // namespace rivulet::core

@@ -148,5 +148,8 @@ class ResolvedConfig {
 
 /// Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
+/// The name of `names` nearest to `word` by edit distance when it is reasonably close (at most
+/// max(2, |word|/3) edits), else "". For "did you mean" in messages (presets, choices, commands).
+std::string nearest_name(const std::string& word, const std::vector<std::string>& names);
 
 }  // namespace rivulet::core

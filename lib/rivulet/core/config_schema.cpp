@@ -305,12 +305,7 @@ class Resolver {
             std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
           std::string message =
               fmt::format("{} = '{}' is not one of: {}", key, value, fmt::join(spec.choices, ", "));
-          std::string best;
-          std::size_t best_distance = std::max<std::size_t>(2, value.size() / 3) + 1;
-          for (const auto& choice : spec.choices) {
-            const std::size_t d = edit_distance(value, choice);
-            if (d < best_distance) best = choice, best_distance = d;
-          }
+          const std::string best = nearest_name(value, spec.choices);
           if (!best.empty()) message += fmt::format("; did you mean '{}'?", best);
           throw_at(where, message);
         }
