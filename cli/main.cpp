@@ -91,7 +91,7 @@ int run(int argc, char** argv) {
   app.add_flag("-v,--verbose", common.verbosity, "More messages (repeat for more)");
   app.add_flag("-q,--quiet", common.quiet, "No progress and no summary");
   app.add_option("--threads", common.threads, "Worker threads (0: all cores)")
-      ->check(CLI::Range(0, 4096));
+      ->check(CLI::Range(0, 4096).description("0..4096"));
   app.add_option("--json", common.json_path, "Write a machine-readable summary to FILE");
 
   auto& commands = registered_commands();

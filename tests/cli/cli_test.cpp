@@ -1,38 +1,27 @@
 // Whole-binary tests of `rivulet`: --version names the five libraries with the versions their
 // own tools and headers report, --help lists the common options, and an unknown option or
 // subcommand fails by name with the usage line.
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+#include <filesystem>
 #include <regex>
 #include <string>
 
 #include <embree3/rtcore_config.h>
 #include <gtest/gtest.h>
 
+#include "shell_run.h"
+
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
+using rivulet::test::run_shell;
+using rivulet::test::ShellResult;
 
-Result run(const std::string& command) {
-  Result result;
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) {
-    result.output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+// Runs a command line (`rivulet` is the binary under test) and returns its status and output.
+ShellResult run(const std::string& command) {
+  return run_shell(command, std::filesystem::temp_directory_path());
 }
 
 std::string rivulet(const std::string& args) {
-  return std::string("'") + RIVULET_BINARY + "' " + args;
+  return "rivulet " + args;
 }
 
 std::string trimmed(std::string s) {
@@ -58,7 +47,7 @@ void expect_same_version(const std::string& reported, const std::string& tool) {
 }
 
 TEST(Cli, VersionNamesTheFiveLibraries) {
-  const Result r = run(rivulet("--version"));
+  const ShellResult r = run(rivulet("--version"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.rfind("rivulet ", 0), 0u) << r.output;
   const std::pair<const char*, const char*> wanted[] = {{"OpenVDB", "10.0."},
@@ -75,11 +64,11 @@ TEST(Cli, VersionNamesTheFiveLibraries) {
 TEST(Cli, VersionsMatchWhatTheLibrariesReport) {
   const std::string text = run(rivulet("--version")).output;
   for (const char* package : {"OpenColorIO", "OpenImageIO", "OpenEXR"}) {
-    const Result tool = run(std::string("pkg-config --modversion ") + package);
+    const ShellResult tool = run(std::string("pkg-config --modversion ") + package);
     if (tool.status != 0) GTEST_SKIP() << "pkg-config does not know " << package;
     expect_same_version(reported_version(text, package), trimmed(tool.output));
   }
-  const Result vdb = run("vdb_print --version");
+  const ShellResult vdb = run("vdb_print --version");
   std::smatch m;
   if (vdb.status == 0 &&
       std::regex_search(vdb.output, m, std::regex(R"(library version: (\S+))"))) {
@@ -91,7 +80,7 @@ TEST(Cli, VersionsMatchWhatTheLibrariesReport) {
 }
 
 TEST(Cli, HelpListsCommonOptions) {
-  const Result r = run(rivulet("--help"));
+  const ShellResult r = run(rivulet("--help"));
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* option : {"--version", "--verbose", "--quiet", "--threads", "--json"}) {
     EXPECT_NE(r.output.find(option), std::string::npos) << option << "\n" << r.output;
@@ -99,7 +88,7 @@ TEST(Cli, HelpListsCommonOptions) {
 }
 
 TEST(Cli, UnknownOptionFailsByName) {
-  const Result r = run(rivulet("--no-such-option"));
+  const ShellResult r = run(rivulet("--no-such-option"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("rivulet ERROR: unknown option '--no-such-option'"), std::string::npos)
       << r.output;
@@ -107,7 +96,7 @@ TEST(Cli, UnknownOptionFailsByName) {
 }
 
 TEST(Cli, UnknownSubcommandFailsByName) {
-  const Result r = run(rivulet("bogus-command"));
+  const ShellResult r = run(rivulet("bogus-command"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("rivulet ERROR: unknown command 'bogus-command'"), std::string::npos)
       << r.output;
@@ -115,17 +104,22 @@ TEST(Cli, UnknownSubcommandFailsByName) {
 }
 
 TEST(Cli, MisspeltCommandIsSuggested) {
-  if (run(rivulet("--help")).output.find("\n  sim ") == std::string::npos) {
-    GTEST_SKIP() << "no sim command in this build yet";
+  const std::string help = run(rivulet("--help")).output;
+  std::smatch m;
+  if (!std::regex_search(help, m, std::regex(R"(Subcommands:\n  ([a-z]{3,}) )"))) {
+    GTEST_SKIP() << "no commands in this build yet";
   }
-  const Result r = run(rivulet("sin"));
+  const std::string command = m[1];
+  const std::string misspelt = command.substr(0, command.size() - 1) + "q";
+  const ShellResult r = run(rivulet(misspelt));
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("unknown command 'sin'; did you mean 'sim'?"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown command '" + misspelt + "'; did you mean '" + command + "'?"),
+            std::string::npos)
       << r.output;
 }
 
 TEST(Cli, BadThreadsValueFails) {
-  const Result r = run(rivulet("--threads -3"));
+  const ShellResult r = run(rivulet("--threads -3"));
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("--threads: Value -3 not in range 0 to 4096"), std::string::npos)
       << r.output;
