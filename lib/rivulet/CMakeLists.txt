@@ -24,7 +24,7 @@ target_compile_definitions(rivulet_core PUBLIC
 
 rivulet_module(sim DEPENDS rivulet::core)
 rivulet_module(field DEPENDS rivulet::sim)
-rivulet_module(io DEPENDS rivulet::field OpenEXR::OpenEXR Imath::Imath OpenVDB::openvdb
+rivulet_module(io DEPENDS rivulet::field OpenEXR::OpenEXR OpenEXR::OpenEXRCore Imath::Imath OpenVDB::openvdb
                PkgConfig::OIIO)
 rivulet_module(color DEPENDS rivulet::core PkgConfig::OCIO)
 rivulet_module(comp DEPENDS rivulet::io rivulet::color embree)
