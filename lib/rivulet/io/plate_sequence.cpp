@@ -1,0 +1,104 @@
+// Plate sequences: frame patterns and lists from core/frames.h, missing-frame policies.
+#include "rivulet/io/plate_sequence.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "rivulet/core/error.h"
+
+namespace rivulet::io {
+
+namespace {
+bool exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+}  // namespace
+
+MissingFrames parse_missing_frames(const std::string& text) {
+  if (text == "error") return MissingFrames::error;
+  if (text == "black") return MissingFrames::black;
+  if (text == "hold") return MissingFrames::hold;
+  throw UsageError(fmt::format("--missing-frames '{}': expected error, black or hold", text));
+}
+
+std::string to_string(MissingFrames policy) {
+  switch (policy) {
+    case MissingFrames::black:
+      return "black";
+    case MissingFrames::hold:
+      return "hold";
+    case MissingFrames::error:
+      break;
+  }
+  return "error";
+}
+
+PlateSequence::PlateSequence(const std::string& pattern, const std::string& frame_list,
+                             PlateSequenceOptions options)
+    : pattern_(core::FramePattern::parse(pattern)), options_(std::move(options)) {
+  if (pattern_.has_token()) on_disk_ = pattern_.frames_on_disk();
+  if (!frame_list.empty()) {
+    frames_ = core::parse_frame_list(frame_list);
+  } else if (pattern_.has_token()) {
+    frames_ = on_disk_;
+    if (frames_.empty()) {
+      throw FrameError(fmt::format("plate sequence '{}': no frames found on disk", pattern));
+    }
+  } else {
+    frames_ = {0};
+  }
+}
+
+std::string PlateSequence::path_of(int frame) const {
+  return pattern_.expand(frame);
+}
+
+std::optional<int> PlateSequence::nearest_existing(int frame, bool earlier_first) const {
+  const auto after = std::upper_bound(on_disk_.begin(), on_disk_.end(), frame);
+  std::optional<int> earlier, later;
+  if (after != on_disk_.begin()) earlier = *std::prev(after);
+  if (after != on_disk_.end()) later = *after;
+  if (earlier_first) return earlier ? earlier : later;
+  if (!earlier) return later;
+  if (!later) return earlier;
+  return frame - *earlier <= *later - frame ? earlier : later;
+}
+
+Plate PlateSequence::read(int frame, PlateSource* source) const {
+  const std::string path = path_of(frame);
+  if (exists(path) || options_.missing == MissingFrames::error) {
+    if (!exists(path)) {
+      throw FrameError(fmt::format("plate frame {} is missing: '{}' does not exist", frame, path));
+    }
+    Plate plate = read_plate(path, options_.read);
+    plate.frame = frame;
+    if (source) *source = PlateSource::file;
+    return plate;
+  }
+  const auto stand_in = nearest_existing(frame, options_.missing == MissingFrames::hold);
+  if (!stand_in) {
+    throw FrameError(fmt::format(
+        "plate frame {} is missing ('{}') and no frame of '{}' exists to take its place", frame,
+        path, pattern_.text()));
+  }
+  Plate plate = with_context(fmt::format("standing in for missing plate frame {}", frame),
+                             [&] { return read_plate(path_of(*stand_in), options_.read); });
+  plate.frame = frame;
+  if (options_.missing == MissingFrames::black) {
+    std::fill(plate.rgba.begin(), plate.rgba.end(), 0.0f);
+    if (!plate.has_alpha) {
+      for (std::size_t i = 3; i < plate.rgba.size(); i += 4) plate.rgba[i] = 1.0f;
+    }
+    plate.nonfinite_replaced = 0;
+    if (source) *source = PlateSource::black;
+  } else if (source) {
+    *source = PlateSource::held;
+  }
+  return plate;
+}
+
+}  // namespace rivulet::io

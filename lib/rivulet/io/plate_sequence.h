@@ -1,0 +1,63 @@
+/// @file plate_sequence.h
+/// @brief A plate as a frame sequence (`beach.####.exr`, `beach.%04d.dpx`, or one file), in the
+/// core frame grammar (lib/rivulet/core/frames.h), read frame by frame in any order. A missing
+/// frame is an error naming it, unless `--missing-frames black|hold` says to put black or the
+/// nearest earlier frame in its place (issue 5).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rivulet/core/frames.h"
+#include "rivulet/io/plate.h"
+#include "rivulet/io/plate_reader.h"
+
+namespace rivulet::io {
+
+/// What to do about a frame whose file does not exist.
+enum class MissingFrames { error, black, hold };
+
+/// "error", "black" or "hold"; throws UsageError listing them otherwise.
+MissingFrames parse_missing_frames(const std::string& text);
+std::string to_string(MissingFrames policy);
+
+struct PlateSequenceOptions {
+  PlateReadOptions read;
+  MissingFrames missing = MissingFrames::error;
+};
+
+/// How a frame was filled.
+enum class PlateSource { file, held, black };
+
+class PlateSequence {
+ public:
+  /// `pattern`: a frame pattern or one file name. `frame_list`: oiiotool grammar ("1-8",
+  /// "1001-1100x2"); empty means every frame on disk (or the one file). Throws FrameError when
+  /// no frame is given and none is found, naming the pattern.
+  PlateSequence(const std::string& pattern, const std::string& frame_list,
+                PlateSequenceOptions options = {});
+
+  const std::vector<int>& frames() const { return frames_; }
+  bool single_file() const { return !pattern_.has_token(); }
+  const core::FramePattern& pattern() const { return pattern_; }
+  /// The file of `frame` (the one file for a single-file plate).
+  std::string path_of(int frame) const;
+
+  /// Reads `frame` (thread-safe; any order). plate.frame is `frame`; source() says how it was
+  /// filled. A missing file is a FrameError naming the frame and the file (policy `error`), a
+  /// black plate with the windows and metadata of the nearest existing frame (`black`), or that
+  /// nearest earlier (else later) frame's pixels (`hold`). Damaged files are errors whatever
+  /// the policy.
+  Plate read(int frame, PlateSource* source = nullptr) const;
+
+ private:
+  std::optional<int> nearest_existing(int frame, bool earlier_first) const;
+
+  core::FramePattern pattern_;
+  std::vector<int> frames_;
+  std::vector<int> on_disk_;
+  PlateSequenceOptions options_;
+};
+
+}  // namespace rivulet::io
