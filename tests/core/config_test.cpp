@@ -265,6 +265,25 @@ TEST(ConfigExtends, PresetByNameDeepMergeAndLocations) {
   EXPECT_EQ(c.integer("seed"), 9);
 }
 
+TEST(ConfigErrors, DuplicateKey) {
+  EXPECT_EQ(what_of([] { Config::load_string("pane:\n  tilt_deg: 1\n  tilt_deg: 2\n", "c.yaml"); }),
+            "c.yaml:3:3: duplicate key 'pane.tilt_deg' (first at c.yaml:2:3)");
+}
+
+TEST(ConfigExtends, PathsAreRelativeToTheFileThatSetThem) {
+  TempDir dir;
+  dir.write("presets/glass.yaml", "surface: {affinity_map: maps/smudge.exr}\n");
+  const std::string shot = dir.write(
+      "shots/a/shot.yaml", "extends: ../../presets/glass.yaml\nrain: {emit_mask: m.png}\n");
+  Config config = Config::load_file(shot, {});
+  EXPECT_EQ(config.path_from("surface.affinity_map", "maps/smudge.exr"),
+            dir.str() + "/presets/maps/smudge.exr");
+  EXPECT_EQ(config.path_from("rain.emit_mask", "m.png"), dir.str() + "/shots/a/m.png");
+  EXPECT_EQ(config.path_from("rain.emit_mask", "/abs/m.png"), "/abs/m.png");
+  config.apply_set("rain.emit_mask=other.png");
+  EXPECT_EQ(config.path_from("rain.emit_mask", "other.png"), "other.png");  // the cwd's
+}
+
 TEST(ConfigExtends, RelativePathAndList) {
   TempDir dir;
   dir.write("looks/a.yaml", "pane: {tilt_deg: 10}\nseed: 1\n");

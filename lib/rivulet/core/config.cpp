@@ -43,7 +43,12 @@ void record_locations(const YAML::Node& node, const std::string& path, const std
   if (node.IsMap()) {
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string key = join_key(path, it->first.Scalar());
-      keys[key] = location_of(it->first, file, use_marks);
+      const SourceLocation here = location_of(it->first, file, use_marks);
+      if (const auto first = keys.find(key); first != keys.end() && first->second.file == file) {
+        throw ConfigError(fmt::format("{}: duplicate key '{}' (first at {})", here.str(), key,
+                                      first->second.str()));
+      }
+      keys[key] = here;
       record_locations(it->second, key, file, use_marks, values, keys);
     }
   } else if (node.IsSequence()) {
@@ -334,6 +339,13 @@ void Config::apply_set(const std::string& assignment) {
   key_locations_[path] = {"--set", 0, 0};
   record_locations(value, path, "--set", false, locations_, key_locations_);
   if (locations_.count(path) == 0) locations_[path] = {"--set", 0, 0};
+}
+
+std::string Config::path_from(const std::string& key, const std::string& path) const {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  const SourceLocation where = location(key);
+  if (where.file.empty() || where.line == 0) return path;  // --set, or no file: the cwd
+  return (fs::path(where.file).parent_path() / path).lexically_normal().string();
 }
 
 SourceLocation Config::location(const std::string& key) const {

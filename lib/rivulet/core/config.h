@@ -56,6 +56,9 @@ class Config {
   SourceLocation location(const std::string& key) const;
   /// Location of the key itself (where an unknown key is reported), or location(key).
   SourceLocation key_location(const std::string& key) const;
+  /// A path read from `key`, made relative to the folder of the file that set it (a preset's
+  /// map path is relative to the preset); paths from --set or absolute paths are unchanged.
+  std::string path_from(const std::string& key, const std::string& path) const;
 
   /// The folders searched for presets: $RIVULET_PRESETS, the source tree's config/presets,
   /// the installed share/rivulet/config/presets.
