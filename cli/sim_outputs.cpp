@@ -101,14 +101,14 @@ SimOutputs::SimOutputs(SimOutputOptions options, SimOutputContext context,
 }
 
 void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
-                             int frame) const {
+                             int frame) {
   if (!aov_) return;
   const field::HeightField height(drops, &grid);
   field::AovOptions ao;
   ao.face = context_.drops_side;
   ao.fps = context_.fps;
   const field::RasterSpec raster{width_, height_, context_.pane_width_m, context_.pane_height_m};
-  const field::AovFrame aovs = field::rasterise_aovs(height, &grid, raster, ao);
+  field::rasterise_aovs(height, &grid, raster, ao, planes_);
   io::AovHeader h;
   h.frame = frame;
   h.fps = context_.fps;
@@ -119,7 +119,7 @@ void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::
   h.version = rivulet::version();
   h.config_hash = context_.config_hash;
   h.command_line = context_.command_line;
-  io::write_aov_exr(aov_->expand(frame), aovs, h, compression_);
+  io::write_aov_exr(aov_->expand(frame), planes_, h, compression_);
 }
 
 nlohmann::json SimOutputs::summary() const {

@@ -68,11 +68,10 @@ class SimOutputs {
 
   bool any() const { return aov_.has_value(); }
   /// Writes the outputs of `frame` from the current drops and surface grid.
-  void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
-                   int frame) const;
+  void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid, int frame);
   /// Same, from a sim::Simulation (anything with drops() and grid()).
   template <class Simulation>
-  void write_frame(const Simulation& sim, int frame) const {
+  void write_frame(const Simulation& sim, int frame) {
     write_frame(sim.drops(), sim.grid(), frame);
   }
   /// {"aov": pattern, "resolution": [w, h], "compression": name} for the --json summary.
@@ -86,6 +85,7 @@ class SimOutputs {
   std::optional<core::FramePattern> aov_;
   int width_ = 0, height_ = 0;
   io::AovCompression compression_ = io::AovCompression::Zip;
+  field::AovFrame planes_;  ///< reused from frame to frame
 };
 
 /// Parses "2048x1152". Throws UsageError naming `option` and the text.

@@ -65,5 +65,8 @@ struct AovOptions {
 /// null); the film comes through `field`.
 AovFrame rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
                         const RasterSpec& raster, const AovOptions& options);
+/// Same, into `frame`, reusing its planes' memory (every pixel of every plane is written).
+void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
+                    const RasterSpec& raster, const AovOptions& options, AovFrame& frame);
 
 }  // namespace rivulet::field

@@ -40,6 +40,7 @@ DropIndex::DropIndex(const std::vector<Disc>& discs, double cell_m) {
   }
   cell_m = std::max(cell_m, std::sqrt(span_x * span_y / kMaxCells));
   cell_m_ = cell_m;
+  inv_cell_ = 1.0 / cell_m;
   cols_ = static_cast<int>(std::floor(span_x / cell_m)) + 1;
   rows_ = static_cast<int>(std::floor(span_y / cell_m)) + 1;
 
@@ -77,8 +78,8 @@ DropIndex::DropIndex(const std::vector<Disc>& discs, double cell_m) {
 std::pair<const std::uint32_t*, const std::uint32_t*> DropIndex::candidates(double x_m,
                                                                             double y_m) const {
   if (cols_ == 0 || x_m < x0_ || y_m < y0_ || x_m > x1_ || y_m > y1_) return {nullptr, nullptr};
-  const int i = std::min(static_cast<int>((x_m - x0_) / cell_m_), cols_ - 1);
-  const int j = std::min(static_cast<int>((y_m - y0_) / cell_m_), rows_ - 1);
+  const int i = std::min(static_cast<int>((x_m - x0_) * inv_cell_), cols_ - 1);
+  const int j = std::min(static_cast<int>((y_m - y0_) * inv_cell_), rows_ - 1);
   const std::size_t c = static_cast<std::size_t>(j) * cols_ + i;
   return {drops_.data() + start_[c], drops_.data() + start_[c + 1]};
 }

@@ -34,7 +34,7 @@ class DropIndex {
   double max_y_m() const { return y1_; }
 
  private:
-  double cell_m_ = 0, x0_ = 0, y0_ = 0, x1_ = 0, y1_ = 0;
+  double cell_m_ = 0, inv_cell_ = 0, x0_ = 0, y0_ = 0, x1_ = 0, y1_ = 0;
   int cols_ = 0, rows_ = 0;
   std::vector<std::uint32_t> start_;  ///< cols*rows+1 offsets into drops_
   std::vector<std::uint32_t> drops_;

@@ -58,41 +58,43 @@ HeightField::HeightField(const std::vector<sim::Droplet>& drops, const sim::Surf
     grid_ = nullptr;
 }
 
-void HeightField::sample_film(double x_m, double y_m, WaterSample& s) const {
-  if (!grid_) return;
-  const double cw = grid_->cell_width_m(), ch = grid_->cell_height_m();
-  // Bilinear between cell centres; outside the outermost centres the edge value holds.
-  const auto axis = [](double coord, double cell, int n, int& k0, int& k1, double& t, double& dt) {
-    const double u = coord / cell - 0.5;
-    if (n == 1 || u <= 0) {
-      k0 = k1 = 0;
-      t = dt = 0;
-    } else if (u >= n - 1) {
-      k0 = k1 = n - 1;
-      t = dt = 0;
-    } else {
-      k0 = static_cast<int>(std::floor(u));
-      k1 = k0 + 1;
-      t = u - k0;
-      dt = 1.0 / cell;
-    }
-  };
-  int i0, i1, j0, j1;
-  double tx, dtx, ty, dty;
-  axis(x_m, cw, grid_->cols, i0, i1, tx, dtx);
-  axis(y_m, ch, grid_->rows, j0, j1, ty, dty);
-  const auto& f = grid_->film_m;
-  const double f00 = f[grid_->index(i0, j0)], f10 = f[grid_->index(i1, j0)];
-  const double f01 = f[grid_->index(i0, j1)], f11 = f[grid_->index(i1, j1)];
-  const double bottom = f00 + (f10 - f00) * tx, top = f01 + (f11 - f01) * tx;
-  s.film_m = bottom + (top - bottom) * ty;
-  s.film_dx = ((f10 - f00) * (1 - ty) + (f11 - f01) * ty) * dtx;
-  s.film_dy = (top - bottom) * dty;
+FilmAxis film_axis(double coord_m, double cell_m, int n) {
+  FilmAxis a;
+  const double u = coord_m / cell_m - 0.5;
+  if (n <= 1 || u <= 0) return a;
+  if (u >= n - 1) {
+    a.k0 = a.k1 = n - 1;
+    return a;
+  }
+  a.k0 = static_cast<int>(u);
+  a.k1 = a.k0 + 1;
+  a.t = u - a.k0;
+  a.dt = 1.0 / cell_m;
+  return a;
+}
+
+void sample_film(const sim::SurfaceGrid& grid, const FilmAxis& ax, const FilmAxis& ay,
+                 WaterSample& s) {
+  const double* f = grid.film_m.data();
+  const std::size_t r0 = static_cast<std::size_t>(ay.k0) * grid.cols;
+  const std::size_t r1 = static_cast<std::size_t>(ay.k1) * grid.cols;
+  const double f00 = f[r0 + ax.k0], f10 = f[r0 + ax.k1], f01 = f[r1 + ax.k0], f11 = f[r1 + ax.k1];
+  const double bottom = f00 + (f10 - f00) * ax.t, top = f01 + (f11 - f01) * ax.t;
+  s.film_m = bottom + (top - bottom) * ay.t;
+  s.film_dx = ((f10 - f00) * (1 - ay.t) + (f11 - f01) * ay.t) * ax.dt;
+  s.film_dy = (top - bottom) * ay.dt;
 }
 
 WaterSample HeightField::sample(double x_m, double y_m) const {
   WaterSample s;
-  sample_film(x_m, y_m, s);
+  if (grid_)
+    sample_film(*grid_, film_axis(x_m, grid_->cell_width_m(), grid_->cols),
+                film_axis(y_m, grid_->cell_height_m(), grid_->rows), s);
+  sample_caps(x_m, y_m, s);
+  return s;
+}
+
+void HeightField::sample_caps(double x_m, double y_m, WaterSample& s) const {
   const auto [begin, end] = index_.candidates(x_m, y_m);
   double blend_dom = 0, field_dom = -HUGE_VAL;
   for (const std::uint32_t* it = begin; it != end; ++it) {
@@ -131,7 +133,6 @@ WaterSample HeightField::sample(double x_m, double y_m) const {
       s.drop = static_cast<int>(*it);
     }
   }
-  return s;
 }
 
 double HeightField::cap_height_m(double x_m, double y_m) const {

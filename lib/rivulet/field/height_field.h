@@ -57,6 +57,19 @@ struct WaterSample {
   double height_dy() const { return (cap_field_m > 0 ? cap_dy : 0.0) + film_dy; }
 };
 
+/// Bilinear interpolation weights along one axis of the surface grid: between the centres of
+/// cells k0 and k1 (equal, with t = dt = 0, outside the outermost centres).
+struct FilmAxis {
+  int k0 = 0, k1 = 0;
+  double t = 0;   ///< weight of k1
+  double dt = 0;  ///< dt/dcoord (1/m)
+};
+/// The weights at pane coordinate `coord_m` on an axis of `n` cells of `cell_m`.
+FilmAxis film_axis(double coord_m, double cell_m, int n);
+/// Film thickness and gradient from the grid's cells at the weights (ax along x, ay along y).
+void sample_film(const sim::SurfaceGrid& grid, const FilmAxis& ax, const FilmAxis& ay,
+                 WaterSample& s);
+
 /// The water height field of one frame. Holds references to `drops` and `grid`, which must
 /// outlive it. Thread-safe for concurrent sampling.
 class HeightField {
@@ -71,6 +84,10 @@ class HeightField {
   double water_height_m(double x_m, double y_m) const { return sample(x_m, y_m).height_m(); }
   /// Caps only (no film), >= 0.
   double cap_height_m(double x_m, double y_m) const;
+  /// Fills the caps part of `s` (cap_field_m, cap_dx, cap_dy, drop) at (x, y).
+  void sample_caps(double x_m, double y_m, WaterSample& s) const;
+  /// The grid the film comes from (null when none).
+  const sim::SurfaceGrid* grid() const { return grid_; }
 
   const std::vector<sim::Droplet>& drops() const { return *drops_; }
   /// The prepared caps, same indices as drops().
@@ -80,8 +97,6 @@ class HeightField {
   const HeightFieldOptions& options() const { return options_; }
 
  private:
-  void sample_film(double x_m, double y_m, WaterSample& s) const;
-
   const std::vector<sim::Droplet>* drops_;
   const sim::SurfaceGrid* grid_;
   HeightFieldOptions options_;

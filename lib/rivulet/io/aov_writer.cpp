@@ -1,6 +1,9 @@
 // Multi-channel AOV EXR writer, OpenEXR scanline API (DESIGN.md "Per-frame outputs").
 #include "rivulet/io/aov_writer.h"
 
+#include <algorithm>
+#include <vector>
+
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFloatAttribute.h>
@@ -62,6 +65,9 @@ bool aov_channel_is_float(field::AovChannel c) {
 
 namespace {
 
+/// Rows converted to half per band: a multiple of every compression's block height (PIZ: 32).
+constexpr int kBandRows = 128;
+
 Imf::Compression to_imf(AovCompression c) {
   switch (c) {
     case AovCompression::Zip:
@@ -111,41 +117,48 @@ void write_aov_exr(const std::string& path, const field::AovFrame& frame, const 
     h.insert(kAttrConfigHash, Imf::StringAttribute(header.config_hash));
     h.insert(kAttrCommandLine, Imf::StringAttribute(header.command_line));
 
-    // OpenEXR converts pixel types only when reading, so the half channels are converted here.
-    std::vector<std::vector<half>> halves(field::kAovChannelCount);
-    Imf::FrameBuffer fb;
-    for (std::size_t c = 0; c < field::kAovChannelCount; ++c) {
-      const auto ch = static_cast<field::AovChannel>(c);
-      const bool is_float = aov_channel_is_float(ch);
-      h.channels().insert(field::kAovChannelNames[c],
-                          Imf::Channel(is_float ? Imf::FLOAT : Imf::HALF));
-      char* base;
-      if (is_float) {
-        base = reinterpret_cast<char*>(const_cast<float*>(frame.planes[c].data()));
-      } else {
-        halves[c].resize(n);
-        base = reinterpret_cast<char*>(halves[c].data());
-      }
-      const std::size_t size = is_float ? sizeof(float) : sizeof(half);
-      fb.insert(field::kAovChannelNames[c],
-                Imf::Slice(is_float ? Imf::FLOAT : Imf::HALF, base, size,
-                           size * static_cast<std::size_t>(frame.width)));
-    }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t c = 0; c < field::kAovChannelCount; ++c) {
-                          if (halves[c].empty()) continue;
-                          const float* src = frame.planes[c].data();
-                          half* dst = halves[c].data();
-                          for (std::size_t k = r.begin(); k != r.end(); ++k) dst[k] = half(src[k]);
-                        }
-                      });
+    for (std::size_t c = 0; c < field::kAovChannelCount; ++c)
+      h.channels().insert(
+          field::kAovChannelNames[c],
+          Imf::Channel(aov_channel_is_float(static_cast<field::AovChannel>(c)) ? Imf::FLOAT
+                                                                               : Imf::HALF));
     const int threads = static_cast<int>(
         tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
     if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
     Imf::OutputFile out(file.temp_path().c_str(), h, threads);
-    out.setFrameBuffer(fb);
-    out.writePixels(frame.height);
+    // OpenEXR converts pixel types only when reading, so the half channels are converted here, a
+    // band of rows at a time into one reused buffer, while OpenEXR compresses in its threads.
+    const std::size_t w = static_cast<std::size_t>(frame.width);
+    std::vector<half> band(field::kAovChannelCount * kBandRows * w);
+    for (int y0 = 0; y0 < frame.height; y0 += kBandRows) {
+      const int rows = std::min(kBandRows, frame.height - y0);
+      tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
+        for (std::size_t c = 0; c < field::kAovChannelCount; ++c) {
+          if (aov_channel_is_float(static_cast<field::AovChannel>(c))) continue;
+          for (int y = r.begin(); y != r.end(); ++y) {
+            const float* src = frame.planes[c].data() + (static_cast<std::size_t>(y0) + y) * w;
+            half* dst = band.data() + (c * kBandRows + y) * w;
+            for (std::size_t x = 0; x < w; ++x) dst[x] = half(src[x]);
+          }
+        }
+      });
+      Imf::FrameBuffer fb;
+      for (std::size_t c = 0; c < field::kAovChannelCount; ++c) {
+        if (aov_channel_is_float(static_cast<field::AovChannel>(c))) {
+          fb.insert(field::kAovChannelNames[c],
+                    Imf::Slice(Imf::FLOAT,
+                               reinterpret_cast<char*>(const_cast<float*>(frame.planes[c].data())),
+                               sizeof(float), sizeof(float) * w));
+        } else {
+          // Slice::Make offsets the base so that row y0 lands at the band's first row.
+          fb.insert(field::kAovChannelNames[c],
+                    Imf::Slice::Make(Imf::HALF, band.data() + c * kBandRows * w, Imath::V2i(0, y0),
+                                     frame.width, rows, sizeof(half), sizeof(half) * w));
+        }
+      }
+      out.setFrameBuffer(fb);
+      out.writePixels(rows);
+    }
   } catch (const std::exception& e) {
     throw IoError(fmt::format("cannot write AOV '{}': {}", path, e.what()));
   }
