@@ -57,6 +57,13 @@ struct Scene {
   }
 };
 
+// One frame buffer for the whole process, as `rivulet sim` keeps one from frame to frame (the
+// first frame's page faults would otherwise be charged to every benchmark run).
+field::AovFrame& frame_buffer() {
+  static field::AovFrame frame;
+  return frame;
+}
+
 std::string out_path() {
   const char* p = std::getenv("RIVULET_BENCH_AOV");
   return p ? p : "/tmp/rivulet_aov_bench.exr";
@@ -64,7 +71,7 @@ std::string out_path() {
 
 void BM_Rasterise(benchmark::State& state) {
   const Scene scene(static_cast<int>(state.range(0)));
-  field::AovFrame frame;
+  field::AovFrame& frame = frame_buffer();
   for (auto _ : state) {
     scene.rasterise(frame);
     benchmark::DoNotOptimize(frame.planes[0].data());
@@ -73,14 +80,14 @@ void BM_Rasterise(benchmark::State& state) {
 
 void BM_Write(benchmark::State& state) {
   const Scene scene(10000);
-  field::AovFrame frame;
+  field::AovFrame& frame = frame_buffer();
   scene.rasterise(frame);
   for (auto _ : state) io::write_aov_exr(out_path(), frame, scene.header, io::AovCompression::Zip);
 }
 
 void BM_RasteriseAndWrite(benchmark::State& state) {
   const Scene scene(static_cast<int>(state.range(0)));
-  field::AovFrame frame;
+  field::AovFrame& frame = frame_buffer();
   for (auto _ : state) {
     scene.rasterise(frame);
     io::write_aov_exr(out_path(), frame, scene.header, io::AovCompression::Zip);
