@@ -1,0 +1,91 @@
+// Emission (DESIGN.md step 1): scripted drops, the thesis's start states (16.3: random scatter,
+// a row across the top), rain from rain.rate_mm_h with Marshall-Palmer flux sizes, and
+// condensation as tiny static drops. Every draw is keyed by the emission's own index, so
+// emission does not depend on thread count or on how the run was split.
+#include <algorithm>
+#include <cmath>
+
+#include "rivulet/core/rng.h"
+#include "rivulet/sim/rain.h"
+#include "rivulet/sim/simulation.h"
+
+namespace rivulet::sim {
+
+namespace {
+constexpr double kMmPerHourToMPerS = 1e-3 / 3600.0;
+constexpr int kMaskTries = 16;
+}  // namespace
+
+void Simulation::add_drop(double x, double y, double volume_m3, double vx, double vy) {
+  Droplet d;
+  d.id = state_.next_id++;
+  d.x_m = x;
+  d.y_m = y;
+  d.vx_m_s = vx;
+  d.vy_m_s = vy;
+  d.volume_m3 = volume_m3;
+  d.contact_angle_rad = field_.at(x, y).mean_rad;
+  d.moving = vx != 0 || vy != 0;
+  if (on_pane(x, y))
+    d.cell = static_cast<std::int32_t>(grid_.index(grid_.col_of(x), grid_.row_of(y)));
+  state_.drops.push_back(d);
+  state_.budget.emitted_count += 1;
+  state_.budget.emitted_m3 += volume_m3;
+}
+
+void Simulation::emit_initial() {
+  for (const ScriptedDrop& s : params_.drops)
+    add_drop(s.x_m, s.y_m, s.volume_m3, s.vx_m_s, s.vy_m_s);
+  const RainParams& r = params_.rain;
+  const double w = params_.pane.width_m, h = params_.pane.height_m;
+  for (int k = 0; k < (r.start == StartState::None ? 0 : r.start_count); ++k) {
+    core::Rng rng({params_.seed, 0, 0, static_cast<std::uint64_t>(k), core::RngPurpose::Scatter});
+    const double volume = rng.uniform(r.start_volume_min_m3, r.start_volume_max_m3);
+    double x, y;
+    if (r.start == StartState::Scatter) {
+      x = rng.uniform(0.0, w);
+      y = rng.uniform(0.0, h);
+    } else {
+      const double spacing = w / r.start_count;
+      x = (k + 0.5) * spacing;
+      y = std::max(0.5 * h, h - 0.5 * std::min(spacing, 0.02 * h));
+    }
+    add_drop(x, y, volume, 0, 0);
+  }
+}
+
+void Simulation::emit(double frame_time) {
+  const RainParams& r = params_.rain;
+  const double w = params_.pane.width_m, h = params_.pane.height_m;
+  const double rate = std::max(0.0, r.rate_mm_h.at(frame_time));
+  if (rate > 0) {
+    state_.rain_owed_m3 += rate * kMmPerHourToMPerS * w * h * dt_;
+    for (;;) {
+      const std::uint64_t n = state_.rain_index;
+      core::Rng size_rng({params_.seed, 0, 0, n, core::RngPurpose::DropSize});
+      const double volume = sphere_volume_m3(
+          sample_rain_diameter_m(size_rng, rate, r.min_diameter_m, r.max_diameter_m));
+      if (state_.rain_owed_m3 < volume) break;
+      state_.rain_owed_m3 -= volume;
+      state_.rain_index += 1;
+      core::Rng pos({params_.seed, 0, 0, n, core::RngPurpose::Emit});
+      for (int t = 0; t < (maps_.emit_mask.empty() ? 1 : kMaskTries); ++t) {
+        const double x = pos.uniform(0.0, w), y = pos.uniform(0.0, h);
+        if (maps_.emit_mask.empty() || pos.uniform() < maps_.emit_mask.sample(x / w, y / h)) {
+          add_drop(x, y, volume, 0, 0);
+          break;
+        }
+      }
+    }
+  }
+  if (r.condensation_mm_h > 0) {
+    state_.condensation_owed_m3 += r.condensation_mm_h * kMmPerHourToMPerS * w * h * dt_;
+    while (state_.condensation_owed_m3 >= r.condensation_volume_m3) {
+      state_.condensation_owed_m3 -= r.condensation_volume_m3;
+      core::Rng pos({params_.seed, 0, 0, state_.condensation_index++, core::RngPurpose::User});
+      add_drop(pos.uniform(0.0, w), pos.uniform(0.0, h), r.condensation_volume_m3, 0, 0);
+    }
+  }
+}
+
+}  // namespace rivulet::sim

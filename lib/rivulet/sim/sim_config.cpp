@@ -1,0 +1,210 @@
+// The config schema of the simulation (issue #3 "Config") and its translation to SI units.
+#include "rivulet/sim/sim_config.h"
+
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "rivulet/core/error.h"
+
+namespace rivulet::sim {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string where(const core::Config* source, const std::string& key) {
+  if (!source) return "";
+  const core::SourceLocation loc = source->location(key);
+  return loc.file.empty() ? "" : loc.str() + ": ";
+}
+
+[[noreturn]] void fail(const core::Config* source, const std::string& key,
+                       const std::string& what) {
+  throw ConfigError(where(source, key) + what);
+}
+
+core::Schema drop_item_schema() {
+  core::Schema item;
+  item.number("x_m", kNaN, -1e3, 1e3, "centre x on the pane (m, required)")
+      .number("y_m", kNaN, -1e3, 1e3, "centre y on the pane (m, required)")
+      .number("volume_ul", kNaN, 1e-6, 1e6, "volume (uL, required)")
+      .number("vx_m_s", 0.0, -100, 100, "initial velocity x (m/s)")
+      .number("vy_m_s", 0.0, -100, 100, "initial velocity y (m/s)");
+  return item;
+}
+
+}  // namespace
+
+core::Schema sim_schema() {
+  core::Schema s;
+  s.integer("seed", 7, 0, 9007199254740991LL, "seed of every random draw");
+  s.number("time.fps", 24, 1, 1000, "frames per second")
+      .integer("time.substeps", 8, 1, 1000, "substeps per frame")
+      .integer("time.start_frame", 1, -1000000000LL, 1000000000LL, "first frame of the shot")
+      .number("time.preroll_s", 0, 0, 36000, "seconds simulated before the first frame");
+  s.number("pane.width_m", 0.5, 0.001, 100, "pane width (m)")
+      .number("pane.height_m", 0.5, 0.001, 100, "pane height (m)")
+      .number("pane.tilt_deg", 90, 0, 180, "tilt from horizontal; 90 = window, > 90 overhangs")
+      .string("pane.drops_side", "far", {"far", "near"}, "which face of the glass is wet")
+      .number("pane.glass_thickness_mm", 5, 0, 1000, "glass thickness (mm)");
+  s.number("surface.advancing_deg", 45, 1, 179, "advancing contact angle")
+      .number("surface.receding_deg", 15, 0, 179, "receding contact angle (<= advancing)")
+      .number("surface.aff", 5.0, 0, 1000, "affinity factor: affinity = aff / R (thesis 16.3.1)")
+      .number("surface.roughness", 0.0, 0, 1, "kr: tangential force scaled by (1 - kr)")
+      .number("surface.cell_mm", 5, 0.1, 10000, "coarse wetness grid cell size (mm)")
+      .vec2("surface.grid", std::nullopt, 1, 4096, "[cols, rows]: overrides cell_mm")
+      .optional_string("surface.affinity_map", "affinity map image (first channel, 8-bit code)")
+      .string("surface.affinity_gradient", "none", {"none", "diagonal", "vertical", "horizontal"},
+              "built-in affinity map when no affinity_map is given")
+      .vec2("surface.gradient_codes", std::make_pair(40.0, 255.0), 1, 255,
+            "[from, to] code values of the gradient (top-left to bottom-right)")
+      .number("surface.heterogeneity", 0.1, 0, 1, "per-cell random affinity spread")
+      .number("surface.friction_beta", 100, 1, 1000, "contact-line friction beta (Li 2023)")
+      .number("surface.dynamic_ratio", 0.8, 0, 1, "kinetic over static hysteresis force")
+      .number("surface.film_um", 10, 0, 1000, "film a large drop leaves per cell (Kaneda m_max)")
+      .number("surface.trail_min_ul", 0.05, 0, 1000, "Kaneda m_min (uL)")
+      .number("surface.trail_w2", 0.1, 0.001, 1, "Kaneda w2")
+      .number("surface.meander", 0.3, 0, 5, "meander steering force over downhill weight")
+      .number("surface.max_radius_mm", 0, 0, 1000, "split past this base radius; 0: 1.5 l_c")
+      .number("surface.bead_fraction", 0.03, 0, 0.5, "volume fraction shed per bead");
+  s.animated("rain.rate_mm_h", 0, 0, 1000, "rain arriving per pane area (mm/h)")
+      .optional_string("rain.emit_mask", "emit mask image (first channel 0..1)")
+      .string("rain.start", "none", {"none", "scatter", "row"}, "start state (thesis 16.3)")
+      .integer("rain.start_count", 100, 0, 10000000, "drops of the start state")
+      .vec2("rain.start_volume_ul", std::make_pair(2.0, 10.0), 1e-4, 1e6,
+            "[min, max] volume of start-state drops (uL)")
+      .number("rain.min_diameter_mm", 0.2, 0.01, 10, "smallest raindrop drawn (mm)")
+      .number("rain.max_diameter_mm", 6, 0.01, 10, "largest raindrop drawn (mm)")
+      .number("rain.condensation_mm_h", 0, 0, 1000, "water condensing on the glass (mm/h)")
+      .number("rain.condensation_volume_ul", 0.02, 1e-5, 100, "condensation drop volume (uL)");
+  s.animated_vec2("wind.vector_m_s", std::make_pair(0.0, 0.0), -200, 200, "air velocity (m/s)")
+      .vec2("wind.target_m", std::nullopt, -1e4, 1e4, "air flows towards this point (13.4)")
+      .number("wind.target_speed_m_s", 5, 0, 200, "air speed towards the target (m/s)")
+      .optional_string("wind.flow_map", "flow map image (channels 0,1: 0..1 -> -scale..scale)")
+      .number("wind.flow_scale_m_s", 5, 0, 200, "air speed of flow map value 0 or 1 (m/s)")
+      .number("wind.drag_coefficient", 0.8, 0, 10, "drag coefficient of a cap");
+  s.number("environment.humidity", 0.5, 0, 1, "relative humidity 0..1")
+      .number("environment.temperature_c", 20, -40, 80, "air temperature (C)");
+  s.number("retire.lifetime_s", 0.5, 0, 1e6, "time off the pane before removal (s)")
+      .number("retire.min_volume_ul", 0.005, 1e-7, 100, "smaller drops join the film (uL)");
+  s.list("drops", drop_item_schema(), "scripted initial drops");
+  return s;
+}
+
+SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* source) {
+  SimParams p;
+  p.seed = static_cast<std::uint64_t>(c.integer("seed"));
+  p.time.fps = c.number("time.fps");
+  p.time.substeps = static_cast<int>(c.integer("time.substeps"));
+  p.time.start_frame = c.integer("time.start_frame");
+  p.time.preroll_s = c.number("time.preroll_s");
+
+  p.pane.width_m = c.number("pane.width_m");
+  p.pane.height_m = c.number("pane.height_m");
+  p.pane.tilt_deg = c.number("pane.tilt_deg");
+  p.pane.drops_side = c.string("pane.drops_side") == "near" ? DropsSide::Near : DropsSide::Far;
+  p.pane.glass_thickness_m = c.number("pane.glass_thickness_mm") * 1e-3;
+
+  SurfaceParams& s = p.surface;
+  s.advancing_deg = c.number("surface.advancing_deg");
+  s.receding_deg = c.number("surface.receding_deg");
+  if (s.receding_deg > s.advancing_deg) {
+    fail(source, "surface.receding_deg",
+         fmt::format("surface.receding_deg = {} is larger than surface.advancing_deg = {}; "
+                     "expected receding <= advancing",
+                     s.receding_deg, s.advancing_deg));
+  }
+  s.aff = c.number("surface.aff");
+  s.roughness = c.number("surface.roughness");
+  s.cell_m = c.number("surface.cell_mm") * 1e-3;
+  if (c.has("surface.grid")) {
+    const auto [cols, rows] = c.vec2("surface.grid");
+    if (cols != std::floor(cols) || rows != std::floor(rows)) {
+      fail(source, "surface.grid",
+           fmt::format("surface.grid = [{}, {}] must be whole numbers of cells", cols, rows));
+    }
+    s.grid_cols = static_cast<int>(cols);
+    s.grid_rows = static_cast<int>(rows);
+  }
+  if (c.has("surface.affinity_map")) s.affinity_map = c.string("surface.affinity_map");
+  const std::string gradient = c.string("surface.affinity_gradient");
+  s.gradient = gradient == "diagonal"     ? AffinityGradient::Diagonal
+               : gradient == "vertical"   ? AffinityGradient::Vertical
+               : gradient == "horizontal" ? AffinityGradient::Horizontal
+                                          : AffinityGradient::None;
+  std::tie(s.gradient_from, s.gradient_to) = c.vec2("surface.gradient_codes");
+  s.heterogeneity = c.number("surface.heterogeneity");
+  s.friction_beta = c.number("surface.friction_beta");
+  s.dynamic_ratio = c.number("surface.dynamic_ratio");
+  s.film_m = c.number("surface.film_um") * 1e-6;
+  s.trail_min_m3 = c.number("surface.trail_min_ul") * 1e-9;
+  s.trail_w2 = c.number("surface.trail_w2");
+  s.meander = c.number("surface.meander");
+  s.max_radius_m = c.number("surface.max_radius_mm") * 1e-3;
+  s.bead_fraction = c.number("surface.bead_fraction");
+
+  RainParams& r = p.rain;
+  r.rate_mm_h = c.animated("rain.rate_mm_h");
+  if (c.has("rain.emit_mask")) r.emit_mask = c.string("rain.emit_mask");
+  const std::string start = c.string("rain.start");
+  r.start = start == "scatter" ? StartState::Scatter
+            : start == "row"   ? StartState::Row
+                               : StartState::None;
+  r.start_count = static_cast<int>(c.integer("rain.start_count"));
+  const auto [vmin, vmax] = c.vec2("rain.start_volume_ul");
+  if (vmin > vmax) {
+    fail(source, "rain.start_volume_ul",
+         fmt::format("rain.start_volume_ul = [{}, {}]: expected [min, max] with min <= max", vmin,
+                     vmax));
+  }
+  r.start_volume_min_m3 = vmin * 1e-9;
+  r.start_volume_max_m3 = vmax * 1e-9;
+  r.min_diameter_m = c.number("rain.min_diameter_mm") * 1e-3;
+  r.max_diameter_m = c.number("rain.max_diameter_mm") * 1e-3;
+  if (r.min_diameter_m >= r.max_diameter_m) {
+    fail(source, "rain.min_diameter_mm",
+         fmt::format("rain.min_diameter_mm = {} must be below rain.max_diameter_mm = {}",
+                     r.min_diameter_m * 1e3, r.max_diameter_m * 1e3));
+  }
+  r.condensation_mm_h = c.number("rain.condensation_mm_h");
+  r.condensation_volume_m3 = c.number("rain.condensation_volume_ul") * 1e-9;
+
+  WindParams& w = p.wind;
+  w.vector_m_s = c.animated_vec2("wind.vector_m_s");
+  if (c.has("wind.target_m")) {
+    w.has_target = true;
+    std::tie(w.target_x_m, w.target_y_m) = c.vec2("wind.target_m");
+  }
+  w.target_speed_m_s = c.number("wind.target_speed_m_s");
+  if (c.has("wind.flow_map")) w.flow_map = c.string("wind.flow_map");
+  w.flow_scale_m_s = c.number("wind.flow_scale_m_s");
+  w.drag_coefficient = c.number("wind.drag_coefficient");
+
+  p.environment.humidity = c.number("environment.humidity");
+  p.environment.temperature_c = c.number("environment.temperature_c");
+  p.retire.lifetime_s = c.number("retire.lifetime_s");
+  p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
+
+  const std::vector<core::ResolvedConfig> items = c.list("drops");
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const core::ResolvedConfig& item = items[k];
+    ScriptedDrop d;
+    for (const char* key : {"x_m", "y_m", "volume_ul"}) {
+      if (!std::isfinite(item.number(key))) {
+        fail(source, "drops", fmt::format("drops[{}].{} is required", k, key));
+      }
+    }
+    d.x_m = item.number("x_m");
+    d.y_m = item.number("y_m");
+    d.volume_m3 = item.number("volume_ul") * 1e-9;
+    d.vx_m_s = item.number("vx_m_s");
+    d.vy_m_s = item.number("vy_m_s");
+    p.drops.push_back(d);
+  }
+  return p;
+}
+
+}  // namespace rivulet::sim

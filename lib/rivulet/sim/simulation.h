@@ -1,0 +1,112 @@
+/// @file simulation.h
+/// @brief The droplet simulation (DESIGN.md "Simulation model"): state, and the fixed-order
+/// substep that applies the rules (emit, surface lookup, forces and pinning, meander,
+/// integration, deposit and pick-up, evaporation, merge, split and bead, retire). Per-drop
+/// work runs in parallel (TBB) where drops are independent; everything that touches shared
+/// state runs in index order, so results are bit-identical for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rivulet/sim/droplet.h"
+#include "rivulet/sim/map2d.h"
+#include "rivulet/sim/merge.h"
+#include "rivulet/sim/params.h"
+#include "rivulet/sim/remaining_mass.h"
+#include "rivulet/sim/surface_grid.h"
+#include "rivulet/sim/surface_props.h"
+#include "rivulet/sim/water_budget.h"
+
+namespace rivulet::sim {
+
+/// Maps given to the simulation as plain arrays (loaded by the caller, e.g. io::load_map).
+struct SimMaps {
+  Map2D affinity;   ///< first channel as the 8-bit code value R (value x 255)
+  Map2D emit_mask;  ///< first channel 0..1: probability that rain lands there
+  Map2D flow;       ///< channels 0, 1 in 0..1: wind (2 v - 1) * wind.flow_scale_m_s
+};
+
+/// Everything that evolves: what a checkpoint holds.
+struct SimState {
+  std::int64_t frame = 0;  ///< the last completed frame
+  std::uint64_t next_id = 1;
+  double rain_owed_m3 = 0, condensation_owed_m3 = 0;
+  std::uint64_t rain_index = 0, condensation_index = 0;
+  WaterBudget budget;
+  std::vector<Droplet> drops;
+  std::vector<double> film_m;  ///< the grid's film, cols * rows (filled by snapshot())
+};
+
+/// Per-frame figures (the --json summary).
+struct FrameStats {
+  std::int64_t frame = 0;
+  std::size_t drops = 0, moving = 0;
+  double drops_m3 = 0, film_m3 = 0, coverage = 0;
+  WaterBudget budget;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimParams params, SimMaps maps = {});
+
+  const std::vector<Droplet>& drops() const { return state_.drops; }
+  const SurfaceGrid& grid() const { return grid_; }
+  const SimParams& params() const { return params_; }
+  const WaterBudget& budget() const { return state_.budget; }
+  /// A copy of the whole evolving state (drops, counters, film) for a checkpoint.
+  SimState snapshot() const;
+  /// The last completed frame (start_frame - preroll frames - 1 before any step).
+  std::int64_t frame() const { return state_.frame; }
+  /// The first frame simulated (start_frame minus the preroll frames).
+  std::int64_t first_simulated_frame() const;
+  double dt_s() const { return dt_; }
+
+  /// Simulates one frame (substeps substeps), then the film's evaporation over the frame.
+  void step_frame();
+  /// Steps until frame() == frame (no-op when already there; frames never go back).
+  void advance_to(std::int64_t frame);
+
+  FrameStats stats() const;
+  /// Base radius (m) the drop has where it is.
+  double base_radius_m(const Droplet& d) const;
+
+  /// Replaces the state (from a checkpoint); throws ValueError if its grid does not match.
+  void restore(SimState state);
+
+ private:
+  void emit_initial();
+  void emit(double frame_time);
+  void add_drop(double x, double y, double volume_m3, double vx, double vy);
+  void substep(std::int64_t frame, int s);
+  void update_drops(std::size_t begin, std::size_t end, double frame_time);
+  void cross_cells(std::size_t i);
+  void deposit(Droplet& d, std::size_t cell);
+  void settle(std::size_t i);
+  void merge_and_compact();
+  void evaporate_film(double dt);
+  bool on_pane(double x, double y) const {
+    return x >= 0 && y >= 0 && x < params_.pane.width_m && y < params_.pane.height_m;
+  }
+
+  SimParams params_;
+  SimMaps maps_;
+  SurfaceGrid grid_;
+  SurfaceField field_;
+  KanedaParams kaneda_;
+  MergeGrid merger_;
+  SimState state_;
+
+  double dt_ = 0;
+  double g_tangential_ = 0, tilt_rad_ = 0, evap_drive_ = 0, max_radius_m_ = 0;
+  bool wind_active_ = false;
+  std::int64_t preroll_frames_ = 0;
+
+  // per-substep scratch, one entry per drop (reused; no allocation once warm)
+  std::vector<double> radius_, x_prev_, y_prev_, evap_;
+  std::vector<std::uint8_t> flags_, alive_, active_;
+  std::vector<Droplet> spawned_;
+};
+
+}  // namespace rivulet::sim
