@@ -2,7 +2,6 @@
 #include "rivulet/sim/sim_config.h"
 
 #include <cmath>
-#include <limits>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -12,8 +11,6 @@
 namespace rivulet::sim {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string where(const core::Config* source, const std::string& key) {
   if (!source) return "";
@@ -28,9 +25,9 @@ std::string where(const core::Config* source, const std::string& key) {
 
 core::Schema drop_item_schema() {
   core::Schema item;
-  item.number("x_m", kNaN, -1e3, 1e3, "centre x on the pane (m, required)")
-      .number("y_m", kNaN, -1e3, 1e3, "centre y on the pane (m, required)")
-      .number("volume_ul", kNaN, 1e-6, 1e6, "volume (uL, required)")
+  item.number("x_m", 0, -1e3, 1e3, "centre x on the pane (m, required)")
+      .number("y_m", 0, -1e3, 1e3, "centre y on the pane (m, required)")
+      .number("volume_ul", 1, 1e-6, 1e6, "volume (uL, required)")
       .number("vx_m_s", 0.0, -100, 100, "initial velocity x (m/s)")
       .number("vy_m_s", 0.0, -100, 100, "initial velocity y (m/s)");
   return item;
@@ -193,8 +190,8 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
     const core::ResolvedConfig& item = items[k];
     ScriptedDrop d;
     for (const char* key : {"x_m", "y_m", "volume_ul"}) {
-      if (!std::isfinite(item.number(key))) {
-        fail(source, "drops", fmt::format("drops[{}].{} is required", k, key));
+      if (source && !source->root()["drops"][k][key]) {
+        fail(source, fmt::format("drops[{}]", k), fmt::format("drops[{}].{} is required", k, key));
       }
     }
     d.x_m = item.number("x_m");

@@ -8,6 +8,7 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/core/rng.h"
 #include "rivulet/sim/constants.h"
 #include "rivulet/sim/detachment.h"
 #include "rivulet/sim/evaporation.h"
@@ -238,7 +239,10 @@ void Simulation::settle(std::size_t i) {
   const double a = base_radius_m(d);
   radius_[i] = a;
   if (a > max_radius_m_) {  // Algorithm 4
-    spawned_.push_back(split_in_two(d, field_.at(d.x_m, d.y_m).cap_k, state_.next_id++));
+    const std::uint64_t id = state_.next_id++;
+    core::Rng rng({params_.seed, state_.frame, 0, id, core::RngPurpose::Split});
+    spawned_.push_back(
+        split_in_two(d, field_.at(d.x_m, d.y_m).cap_k, id, rng.uniform(0.0, 2.0 * kPi)));
     radius_[i] = base_radius_m(d);
     active_[i] = 1;
   }

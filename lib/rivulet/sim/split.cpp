@@ -6,20 +6,20 @@
 
 namespace rivulet::sim {
 
-void behind_direction(const Droplet& d, double& ux, double& uy) {
+void behind_direction(const Droplet& d, double rest_angle_rad, double& ux, double& uy) {
   const double s = std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s);
   if (s > 0) {
     ux = -d.vx_m_s / s;
     uy = -d.vy_m_s / s;
   } else {
-    ux = 0;
-    uy = 1;
+    ux = std::cos(rest_angle_rad);
+    uy = std::sin(rest_angle_rad);
   }
 }
 
-Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id) {
+Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id, double rest_angle_rad) {
   double ux, uy;
-  behind_direction(d, ux, uy);
+  behind_direction(d, rest_angle_rad, ux, uy);
   d.volume_m3 *= 0.5;
   const double a = std::cbrt(cap_k * d.volume_m3);
   Droplet other = d;
@@ -32,7 +32,7 @@ Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id) {
 
 Droplet shed_bead(Droplet& d, double fraction, double cap_k, std::uint64_t new_id) {
   double ux, uy;
-  behind_direction(d, ux, uy);
+  behind_direction(d, 0.5 * 3.14159265358979323846, ux, uy);
   Droplet bead = d;
   bead.id = new_id;
   bead.age_s = 0;

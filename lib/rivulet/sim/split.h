@@ -12,12 +12,13 @@
 
 namespace rivulet::sim {
 
-/// Unit vector pointing behind the drop: against its velocity, or up the pane when at rest.
-void behind_direction(const Droplet& d, double& ux, double& uy);
+/// Unit vector pointing behind the drop: against its velocity, or at `rest_angle_rad` from +x
+/// when it is at rest.
+void behind_direction(const Droplet& d, double rest_angle_rad, double& ux, double& uy);
 
 /// Algorithm 4: halves d and returns the other half (id `new_id`), centred 1.05 (a + a)
 /// behind d, where a = cbrt(cap_k V / 2) is the halves' base radius.
-Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id);
+Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id, double rest_angle_rad);
 
 /// Takes `fraction` of d's volume as a resting bead (id `new_id`) placed just behind d.
 Droplet shed_bead(Droplet& d, double fraction, double cap_k, std::uint64_t new_id);

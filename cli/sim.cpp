@@ -1,0 +1,254 @@
+// `rivulet sim`: runs the droplet simulation (issue #3) over a frame range and writes per-frame
+// points (CSV), checkpoints and a JSON summary; resumes from a checkpoint.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli/command.h"
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/config.h"
+#include "rivulet/core/error.h"
+#include "rivulet/core/frames.h"
+#include "rivulet/core/progress.h"
+#include "rivulet/sim/checkpoint.h"
+#include "rivulet/sim/constants.h"
+#include "rivulet/sim/sim_config.h"
+#include "rivulet/sim/simulation.h"
+#if __has_include("rivulet/io/map_loader.h")
+#include "rivulet/io/map_loader.h"
+#define RIVULET_HAVE_MAP_LOADER 1
+#endif
+
+namespace rivulet::cli {
+
+namespace {
+
+struct SimOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  std::string frames;
+  std::string points;
+  std::string checkpoint;
+  int checkpoint_every = 1;
+  std::string resume;
+};
+
+// Frames of a simulation: contiguous and ascending.
+std::vector<int> sim_frames(const std::string& text) {
+  std::vector<int> frames = core::parse_frame_list(text);
+  if (frames.empty()) throw FrameError("--frames '" + text + "' names no frames");
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    if (frames[i] != frames[i - 1] + 1) {
+      throw FrameError(fmt::format(
+          "--frames '{}': a simulation needs contiguous ascending frames, got {} after {}", text,
+          frames[i], frames[i - 1]));
+    }
+  }
+  return frames;
+}
+
+core::FramePattern output_pattern(const std::string& option, const std::string& text,
+                                  std::size_t n_frames) {
+  core::FramePattern p = core::FramePattern::parse(text);
+  if (!p.has_token() && n_frames > 1) {
+    throw UsageError(
+        fmt::format("{} '{}' has no frame token (####, %04d or @) but {} frames are "
+                    "simulated",
+                    option, text, n_frames));
+  }
+  return p;
+}
+
+// A map path from the config, relative to the config file's folder.
+std::string config_relative(const std::string& config_path, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(config_path).parent_path() / p).string();
+}
+
+sim::Map2D load_map_for(const std::string& key, const std::string& config_path,
+                        const std::string& path) {
+  if (path.empty()) return {};
+#ifdef RIVULET_HAVE_MAP_LOADER
+  return with_context(key, [&] { return io::load_map(config_relative(config_path, path)); });
+#else
+  throw IoError(
+      fmt::format("{}: {}: loading maps needs the io module's map loader, which this "
+                  "build lacks",
+                  key, config_relative(config_path, path)));
+#endif
+}
+
+std::string points_csv(const sim::Simulation& sim) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "id,x_m,y_m,vx_m_s,vy_m_s,volume_ul,moving\n");
+  for (const sim::Droplet& d : sim.drops()) {
+    fmt::format_to(std::back_inserter(out), "{},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{}\n", d.id,
+                   d.x_m, d.y_m, d.vx_m_s, d.vy_m_s, d.volume_m3 * 1e9, d.moving ? 1 : 0);
+  }
+  return fmt::to_string(out);
+}
+
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: {
+      nlohmann::json j = nlohmann::json::object();
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        j[it->first.Scalar()] = yaml_to_json(it->second);
+      }
+      return j;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::json j = nlohmann::json::array();
+      for (const auto& item : node) j.push_back(yaml_to_json(item));
+      return j;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node.Scalar();
+      double v = 0;
+      if (s != "true" && s != "false" && YAML::convert<double>::decode(node, v)) {
+        long long i = 0;
+        if (YAML::convert<long long>::decode(node, i)) return i;
+        return v;
+      }
+      if (s == "true" || s == "false") return s == "true";
+      return s;
+    }
+    default:
+      return nullptr;
+  }
+}
+
+nlohmann::json frame_json(const sim::FrameStats& s) {
+  constexpr double kUl = 1e9;
+  return {{"frame", s.frame},
+          {"drops", s.drops},
+          {"moving", s.moving},
+          {"drops_ul", s.drops_m3 * kUl},
+          {"film_ul", s.film_m3 * kUl},
+          {"coverage", s.coverage},
+          {"emitted_count", s.budget.emitted_count},
+          {"emitted_ul", s.budget.emitted_m3 * kUl},
+          {"evaporated_ul", s.budget.evaporated_m3 * kUl},
+          {"removed_ul", s.budget.removed_m3 * kUl}};
+}
+
+// -v: how long each phase took, on stderr.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(bool on) : on_(on), last_(std::chrono::steady_clock::now()) {}
+  void operator()(const char* phase) {
+    const auto now = std::chrono::steady_clock::now();
+    if (on_) {
+      fmt::print(stderr, "rivulet sim: {} {:.3f} s\n", phase,
+                 std::chrono::duration<double>(now - last_).count());
+    }
+    last_ = now;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+void run_sim(const SimOptions& o, const CommonOptions& common) {
+  PhaseTimer timer(common.verbosity > 0);
+  core::Config config = core::Config::load_file(o.config);
+  for (const std::string& s : o.sets) config.apply_set(s);
+  timer("config loaded");
+  const core::ResolvedConfig resolved = sim::sim_schema().resolve(config);
+  timer("config resolved");
+  const sim::SimParams params = sim::params_from_config(resolved, &config);
+  timer("parameters read");
+  const std::string hash = resolved.hash();
+  timer("config hashed");
+
+  const std::vector<int> frames = sim_frames(o.frames);
+  if (frames.front() < params.time.start_frame) {
+    throw FrameError(fmt::format("--frames starts at {}, before time.start_frame = {}",
+                                 frames.front(), params.time.start_frame));
+  }
+  std::optional<core::FramePattern> points, checkpoint;
+  if (!o.points.empty()) points = output_pattern("--points", o.points, frames.size());
+  if (!o.checkpoint.empty()) {
+    checkpoint = output_pattern("--checkpoint", o.checkpoint, frames.size());
+  }
+  if (o.checkpoint_every < 1) {
+    throw UsageError(fmt::format("--checkpoint-every {} must be at least 1", o.checkpoint_every));
+  }
+  if (points) core::check_writable(points->expand(frames.front()));
+  if (checkpoint) core::check_writable(checkpoint->expand(frames.front()));
+  if (!common.json_path.empty()) core::check_writable(common.json_path);
+
+  sim::SimMaps maps;
+  maps.affinity = load_map_for("surface.affinity_map", o.config, params.surface.affinity_map);
+  maps.emit_mask = load_map_for("rain.emit_mask", o.config, params.rain.emit_mask);
+  maps.flow = load_map_for("wind.flow_map", o.config, params.wind.flow_map);
+  sim::Simulation sim(params, std::move(maps));
+
+  if (!o.resume.empty()) {
+    with_context("--resume " + o.resume, [&] {
+      sim::SimState state = sim::read_checkpoint(o.resume, hash);
+      if (state.frame >= frames.front()) {
+        throw FrameError(
+            fmt::format("checkpoint is of frame {}; --frames must start after it, "
+                        "not at {}",
+                        state.frame, frames.front()));
+      }
+      sim.restore(std::move(state));
+    });
+  }
+
+  nlohmann::json summary = {{"config_hash", hash}, {"frames", nlohmann::json::array()}};
+  if (!common.json_path.empty()) summary["config"] = yaml_to_json(resolved.tree());
+  timer("set up");
+  core::Progress progress("frame", static_cast<int>(frames.size()), common.quiet);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const int frame = frames[k];
+    with_context(fmt::format("frame {}", frame), [&] {
+      sim.advance_to(frame);
+      if (points) core::write_file_atomically(points->expand(frame), points_csv(sim));
+      // outputs hook: per-frame AOV/VDB writers go here (cli/sim_outputs.h)
+      const bool last = k + 1 == frames.size();
+      if (checkpoint && (last || frame % o.checkpoint_every == 0)) {
+        sim::write_checkpoint(checkpoint->expand(frame), sim.snapshot(), hash);
+      }
+    });
+    summary["frames"].push_back(frame_json(sim.stats()));
+    progress.step();
+  }
+  progress.finish();
+  timer("simulated");
+  write_json_summary(common, summary);
+}
+
+void setup_sim(CLI::App& app, CommonOptions& common) {
+  auto options = std::make_shared<SimOptions>();
+  CLI::App* cmd = app.add_subcommand("sim",
+                                     "Simulate droplets on a pane (writes points, "
+                                     "checkpoints, a JSON summary)");
+  cmd->add_option("--config", options->config, "Simulation config (YAML)")->required();
+  cmd->add_option("--set", options->sets, "Override a config key: key.sub=value (repeatable)");
+  cmd->add_option("--frames", options->frames, "Frames to write, e.g. 1-240 (contiguous)")
+      ->required();
+  cmd->add_option("--points", options->points,
+                  "Per-frame drop points CSV pattern, e.g. drops.####.csv");
+  cmd->add_option("--checkpoint", options->checkpoint,
+                  "Checkpoint pattern, e.g. state.####.ckpt (after every frame, or every N)");
+  cmd->add_option("--checkpoint-every", options->checkpoint_every,
+                  "Write a checkpoint every N frames (and after the last)");
+  cmd->add_option("--resume", options->resume, "Continue from a checkpoint file");
+  cmd->callback([options, &common] { run_sim(*options, common); });
+}
+
+}  // namespace
+
+RIVULET_COMMAND("sim", setup_sim);
+
+}  // namespace rivulet::cli

@@ -1,0 +1,49 @@
+// Evaporation (Hu & Larson 2002): vapour values at 20 C, and a 10 um film lasting about a
+// minute at 50 % relative humidity.
+#include "rivulet/sim/evaporation.h"
+
+#include <gtest/gtest.h>
+
+#include "rivulet/sim/simulation.h"
+
+namespace rivulet::sim {
+namespace {
+
+TEST(Evaporation, VapourAt20C) {
+  EXPECT_NEAR(saturation_vapour_pressure_Pa(20), 2339, 3);  // tables: 2.339 kPa
+  EXPECT_NEAR(saturated_vapour_density_kg_m3(20), 0.01729, 0.0001);
+  EXPECT_NEAR(vapour_diffusivity_m2_s(20), 2.5e-5, 1e-9);
+  EXPECT_EQ(evaporation_drive_kg_m_s(1.0, 20), 0.0);
+}
+
+TEST(Evaporation, HuLarsonByHand) {
+  // a = 1 mm, theta = pi/2: pi a D (1-H) c_v (0.27 (pi/2)^2 + 1.30)
+  const double drive = 2.5e-5 * 0.5 * 0.017292;
+  const double expected = 3.14159265358979 * 1e-3 * drive * (0.27 * 2.4674011 + 1.30);
+  EXPECT_NEAR(drop_evaporation_kg_s(1e-3, 1.5707963, evaporation_drive_kg_m_s(0.5, 20)), expected,
+              expected * 2e-3);
+}
+
+TEST(Evaporation, TenMicronFilmLastsAboutAMinute) {
+  const double flux = film_evaporation_kg_m2_s(evaporation_drive_kg_m_s(0.5, 20));
+  const double lifetime_s = 10e-6 * 998.2 / flux;
+  EXPECT_GT(lifetime_s, 40);
+  EXPECT_LT(lifetime_s, 150);
+  // and the simulation's film follows it: a uniform 10 um film is gone between 0.9 and 1.1 of it
+  SimParams p;
+  p.pane = {0.1, 0.1, 90, DropsSide::Far, 0.005};
+  p.time = {10, 1, 1, 0};
+  Simulation sim(p);
+  SimState s = sim.snapshot();
+  std::fill(s.film_m.begin(), s.film_m.end(), 10e-6);
+  s.budget.emitted_m3 = 10e-6 * 0.01;
+  sim.restore(s);
+  sim.advance_to(static_cast<std::int64_t>(lifetime_s * 10 * 0.9));
+  EXPECT_GT(sim.grid().film_volume_m3(), 0);
+  sim.advance_to(static_cast<std::int64_t>(lifetime_s * 10 * 1.1));
+  EXPECT_EQ(sim.grid().film_volume_m3(), 0);
+  EXPECT_NEAR(sim.budget().evaporated_m3, 1e-7, 1e-15);
+}
+
+}  // namespace
+}  // namespace rivulet::sim

@@ -1,0 +1,80 @@
+// Merging (thesis Algorithm 1) conserves mass and momentum; the grid hash finds touching drops.
+#include "rivulet/sim/merge.h"
+
+#include <gtest/gtest.h>
+
+namespace rivulet::sim {
+namespace {
+
+Droplet drop(std::uint64_t id, double x, double y, double v_ul, double vx, double vy) {
+  Droplet d;
+  d.id = id;
+  d.x_m = x;
+  d.y_m = y;
+  d.volume_m3 = v_ul * 1e-9;
+  d.vx_m_s = vx;
+  d.vy_m_s = vy;
+  d.moving = vx != 0 || vy != 0;
+  return d;
+}
+
+TEST(Merge, PairConservesMassAndMomentumExactly) {
+  Droplet a = drop(1, 0.010, 0.020, 3.0, 0.0, -0.02);
+  const Droplet b = drop(2, 0.012, 0.020, 1.0, 0.04, 0.0);
+  const double p_x = a.volume_m3 * a.vx_m_s + b.volume_m3 * b.vx_m_s;
+  const double p_y = a.volume_m3 * a.vy_m_s + b.volume_m3 * b.vy_m_s;
+  const double volume = a.volume_m3 + b.volume_m3;
+  merge_pair(a, b);
+  EXPECT_EQ(a.volume_m3, volume);
+  EXPECT_DOUBLE_EQ(a.volume_m3 * a.vx_m_s, p_x);
+  EXPECT_DOUBLE_EQ(a.volume_m3 * a.vy_m_s, p_y);
+  // by hand: centre (3*0.010 + 1*0.012)/4 = 0.0105; v = (0.01, -0.015)
+  EXPECT_NEAR(a.x_m, 0.0105, 1e-15);
+  EXPECT_NEAR(a.vx_m_s, 0.01, 1e-15);
+  EXPECT_NEAR(a.vy_m_s, -0.015, 1e-15);
+  EXPECT_EQ(a.id, 1u);
+  EXPECT_TRUE(a.moving);
+}
+
+TEST(Merge, LargerKeepsItsId) {
+  Droplet small = drop(5, 0, 0, 1.0, 0, 0);
+  merge_pair(small, drop(9, 0, 0, 2.0, 0, 0));
+  EXPECT_EQ(small.id, 9u);
+}
+
+TEST(Merge, GridMergesOnlyOverlappingDiscs) {
+  std::vector<Droplet> drops = {drop(1, 0.010, 0.010, 4, 0, 0), drop(2, 0.0125, 0.010, 2, 0, 0),
+                                drop(3, 0.030, 0.010, 2, 0, 0), drop(4, 0.0331, 0.010, 2, 0, 0)};
+  std::vector<double> radius = {1.5e-3, 1.5e-3, 1.5e-3, 1.5e-3};  // 1 & 2 overlap (2.5 < 3)
+  std::vector<std::uint8_t> active(4, 1), alive(4, 1);
+  MergeGrid grid;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), 1u);
+  EXPECT_EQ(alive, (std::vector<std::uint8_t>{1, 0, 1, 1}));  // 3 & 4: 3.1 mm apart, no contact
+  EXPECT_NEAR(drops[0].volume_m3, 6e-9, 1e-21);
+  EXPECT_NEAR(drops[0].x_m, (4 * 0.010 + 2 * 0.0125) / 6, 1e-15);
+}
+
+TEST(Merge, ChainsMergeIntoTheLargest) {
+  std::vector<Droplet> drops = {drop(1, 0.010, 0.01, 1, 0, 0), drop(2, 0.012, 0.01, 5, 0, 0),
+                                drop(3, 0.014, 0.01, 1, 0, 0)};
+  std::vector<double> radius(3, 1.2e-3);
+  std::vector<std::uint8_t> active(3, 1), alive(3, 1);
+  MergeGrid grid;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), 2u);
+  EXPECT_EQ(alive, (std::vector<std::uint8_t>{0, 1, 0}));
+  EXPECT_EQ(drops[1].id, 2u);
+  EXPECT_NEAR(drops[1].volume_m3, 7e-9, 1e-21);
+  EXPECT_NEAR(drops[1].x_m, 0.012, 1e-15);
+}
+
+TEST(Merge, RestingPairsAreNotChecked) {
+  // Two resting drops touching: neither active, so no merge is looked for.
+  std::vector<Droplet> drops = {drop(1, 0.010, 0.01, 1, 0, 0), drop(2, 0.011, 0.01, 1, 0, 0)};
+  std::vector<double> radius(2, 1e-3);
+  std::vector<std::uint8_t> active(2, 0), alive(2, 1);
+  MergeGrid grid;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), 0u);
+}
+
+}  // namespace
+}  // namespace rivulet::sim
