@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/sim_outputs.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
@@ -37,6 +38,7 @@ struct SimOptions {
   std::string checkpoint;
   int checkpoint_every = 1;
   std::string resume;
+  SimOutputOptions outputs;  ///< --aov, --vdb, ... (cli/sim_outputs.h)
 };
 
 // Frames of a simulation: contiguous and ascending.
@@ -185,6 +187,14 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   if (points) core::check_writable(points->expand(frames.front()));
   if (checkpoint) core::check_writable(checkpoint->expand(frames.front()));
   if (!common.json_path.empty()) core::check_writable(common.json_path);
+  SimOutputContext output_context = output_context_of(params);
+  output_context.config_hash = hash;
+  output_context.command_line = common.command_line;
+  output_context.inputs = {o.config, o.resume};
+  for (const std::string* map :
+       {&params.surface.affinity_map, &params.rain.emit_mask, &params.wind.flow_map})
+    if (!map->empty()) output_context.inputs.push_back(config_relative(o.config, *map));
+  SimOutputs outputs(o.outputs, std::move(output_context), frames);
 
   sim::SimMaps maps;
   maps.affinity = load_map_for("surface.affinity_map", o.config, params.surface.affinity_map);
@@ -214,7 +224,7 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
     with_context(fmt::format("frame {}", frame), [&] {
       sim.advance_to(frame);
       if (points) core::write_file_atomically(points->expand(frame), points_csv(sim));
-      // outputs hook: per-frame AOV/VDB writers go here (cli/sim_outputs.h)
+      outputs.write_frame(sim, frame);
       const bool last = k + 1 == frames.size();
       if (checkpoint && (last || frame % o.checkpoint_every == 0)) {
         sim::write_checkpoint(checkpoint->expand(frame), sim.snapshot(), hash);
@@ -225,6 +235,7 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   }
   progress.finish();
   timer("simulated");
+  if (outputs.any()) summary["outputs"] = outputs.summary();
   write_json_summary(common, summary);
 }
 
@@ -244,6 +255,7 @@ void setup_sim(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--checkpoint-every", options->checkpoint_every,
                   "Write a checkpoint every N frames (and after the last)");
   cmd->add_option("--resume", options->resume, "Continue from a checkpoint file");
+  add_sim_output_options(*cmd, options->outputs);
   cmd->callback([options, &common] { run_sim(*options, common); });
 }
 

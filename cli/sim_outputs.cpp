@@ -77,6 +77,17 @@ void add_sim_output_options(CLI::App& cmd, SimOutputOptions& o) {
   cmd.add_flag("--no-clobber", o.no_clobber, "Refuse to overwrite existing output files");
 }
 
+SimOutputContext output_context_of(const sim::SimParams& p) {
+  SimOutputContext c;
+  c.pane_width_m = p.pane.width_m;
+  c.pane_height_m = p.pane.height_m;
+  c.drops_side =
+      p.pane.drops_side == sim::DropsSide::Near ? field::DropsFace::Near : field::DropsFace::Far;
+  c.glass_thickness_m = p.pane.glass_thickness_m;
+  c.fps = p.time.fps;
+  return c;
+}
+
 SimOutputs::SimOutputs(SimOutputOptions options, SimOutputContext context,
                        const std::vector<int>& frames)
     : options_(std::move(options)), context_(std::move(context)) {

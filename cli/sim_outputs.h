@@ -19,6 +19,8 @@
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/io/aov_writer.h"
 #include "rivulet/sim/droplet.h"
+#include "rivulet/sim/params.h"
+#include "rivulet/sim/simulation.h"
 #include "rivulet/sim/surface_grid.h"
 
 namespace rivulet::cli {
@@ -46,19 +48,8 @@ struct SimOutputContext {
   std::vector<std::string> inputs;  ///< files the run reads (config, maps): never overwritten
 };
 
-/// Fills the pane part of a context from sim::SimParams (templated so this header does not
-/// depend on the engine's headers).
-template <class Params>
-SimOutputContext output_context_of(const Params& p) {
-  SimOutputContext c;
-  c.pane_width_m = p.pane.width_m;
-  c.pane_height_m = p.pane.height_m;
-  c.drops_side = p.pane.drops_side == decltype(p.pane.drops_side)::Near ? field::DropsFace::Near
-                                                                        : field::DropsFace::Far;
-  c.glass_thickness_m = p.pane.glass_thickness_m;
-  c.fps = p.time.fps;
-  return c;
-}
+/// The pane part of a context, from the simulation's parameters.
+SimOutputContext output_context_of(const sim::SimParams& params);
 
 class SimOutputs {
  public:
@@ -69,9 +60,8 @@ class SimOutputs {
   bool any() const { return aov_.has_value(); }
   /// Writes the outputs of `frame` from the current drops and surface grid.
   void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid, int frame);
-  /// Same, from a sim::Simulation (anything with drops() and grid()).
-  template <class Simulation>
-  void write_frame(const Simulation& sim, int frame) {
+  /// Same, from the simulation's current state.
+  void write_frame(const sim::Simulation& sim, int frame) {
     write_frame(sim.drops(), sim.grid(), frame);
   }
   /// {"aov": pattern, "resolution": [w, h], "compression": name} for the --json summary.
