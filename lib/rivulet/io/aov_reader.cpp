@@ -11,12 +11,11 @@
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
 #include <fmt/format.h>
-#include <tbb/global_control.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_threads.h"
 
 namespace rivulet::io {
 
@@ -109,9 +108,7 @@ AovHeader read_aov_header(const std::string& path) {
 AovImage read_aov_exr(const std::string& path, const std::vector<field::AovChannel>& channels) {
   check_exists(path);
   return guarded(path, [&] {
-    const int threads = static_cast<int>(
-        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-    if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
+    const int threads = exr_thread_count();
     Imf::InputFile in(path.c_str(), threads);
     AovImage img;
     img.header = parse_header(in.header(), path);

@@ -14,15 +14,14 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_threads.h"
 
 namespace rivulet::io {
 
@@ -122,9 +121,7 @@ void write_aov_exr(const std::string& path, const field::AovFrame& frame, const 
           field::kAovChannelNames[c],
           Imf::Channel(aov_channel_is_float(static_cast<field::AovChannel>(c)) ? Imf::FLOAT
                                                                                : Imf::HALF));
-    const int threads = static_cast<int>(
-        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-    if (Imf::globalThreadCount() != threads) Imf::setGlobalThreadCount(threads);
+    const int threads = exr_thread_count();
     Imf::OutputFile out(file.temp_path().c_str(), h, threads);
     // OpenEXR converts pixel types only when reading, so the half channels are converted here, a
     // band of rows at a time into one reused buffer, while OpenEXR compresses in its threads.
