@@ -41,8 +41,8 @@ struct DemoOptions {
 struct Stage {
   std::string name;
   double seconds = 0;
-  std::vector<std::string> argv;  // empty for steps done inside this process
-  std::string wrote;
+  std::vector<std::string> argv;   // empty for steps done inside this process
+  std::vector<std::string> wrote;  // one line per kind of file
 };
 
 struct Resolution {
@@ -67,26 +67,49 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::size_t count_files(const fs::path& dir, const std::string& ext) {
+// "48 EXR (34.5 MB)  out/aov/drops.####.exr": the files of `pattern` on disk for frames
+// 1..frames (one file when it has no ####), and their size.
+std::string describe_files(const std::string& pattern, int frames) {
+  const std::size_t hash = pattern.find("####");
   std::size_t n = 0;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ext) ++n;
+  std::uintmax_t bytes = 0;
+  for (int f = 1; f <= (hash == std::string::npos ? 1 : frames); ++f) {
+    std::string name = pattern;
+    if (hash != std::string::npos) name.replace(hash, 4, fmt::format("{:04d}", f));
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(name, ec);
+    if (ec) continue;
+    ++n;
+    bytes += size;
   }
-  return n;
+  std::string kind = fs::path(pattern).extension().string().substr(1);
+  for (char& c : kind) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return fmt::format("{} {} ({:.1f} MB)  {}", n, kind, static_cast<double>(bytes) / 1e6, pattern);
 }
 
-bool has_command(const std::string& name) {
-  for (const auto& entry : registered_commands()) {
-    if (entry.first == name) return true;
+// What `rivulet NAME` in this build lacks of the options `args` use: {"(the command)"} when the
+// command itself is missing. The demo skips a step its build cannot run yet.
+std::vector<std::string> missing_options(const CLI::App& root, const std::string& name,
+                                         const std::vector<std::string>& args) {
+  const auto found =
+      root.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == name; });
+  if (found.empty()) return {"(the command)"};
+  std::vector<std::string> missing;
+  for (const std::string& a : args) {
+    if (a.rfind("--", 0) == 0 && found.front()->get_option_no_throw(a) == nullptr) {
+      missing.push_back(a);
+    }
   }
-  return false;
+  return missing;
 }
 
 class DemoRun {
  public:
-  DemoRun(const DemoOptions& options, const CommonOptions& common)
-      : options_(options), common_(common), res_(parse_resolution(options.resolution)) {
+  DemoRun(const DemoOptions& options, const CommonOptions& common, const CLI::App& root)
+      : options_(options),
+        common_(common),
+        root_(root),
+        res_(parse_resolution(options.resolution)) {
     if (options.frames < 1 || options.frames > 10000) {
       throw UsageError(fmt::format("--frames {} is outside 1 to 10000", options.frames));
     }
@@ -143,8 +166,7 @@ class DemoRun {
     stages_.push_back({"plate",
                        seconds_since(start),
                        {},
-                       fmt::format("{} EXR  {}", count_files(out_ / "plate", ".exr"),
-                                   path("plate/street.####.exr"))});
+                       {describe_files(path("plate/street.####.exr"), options_.frames)}});
   }
 
   void write_config() {
@@ -155,18 +177,17 @@ class DemoRun {
         "# plate's shape. Edit it and rerun the commands the demo printed.\n"
         "extends: aged-window\n"
         "seed: {}\n"
-        "time: {{ fps: 24, start_frame: 1 }}\n"
+        "time: {{ fps: 24, start_frame: 1, preroll_s: 6 }}  # the glass is wet from frame 1\n"
         "pane: {{ width_m: {:.4f}, height_m: {:.4f} }}\n"
         "rain: {{ rate_mm_h: {} }}\n",
         options_.seed, width_m, height_m, options_.rain_mm_h);
     core::write_file_atomically(path("demo.yaml"), yaml);
-    stages_.push_back({"config", 0.0, {}, path("demo.yaml") + "  (aged-window + rain)"});
+    stages_.push_back({"config", 0.0, {}, {path("demo.yaml") + "  (aged-window with rain)"}});
   }
 
   // Runs `rivulet ARGS...` as a child of this executable and records it as a stage.
-  void run_rivulet(const std::string& name, std::vector<std::string> args,
-                   const std::string& wrote_dir, const std::string& wrote_ext,
-                   const std::string& wrote_pattern) {
+  void run_rivulet(const std::string& name, const std::vector<std::string>& args,
+                   const std::vector<std::string>& outputs) {
     std::vector<std::string> argv{"rivulet"};
     if (common_.threads > 0) {
       argv.push_back("--threads");
@@ -174,8 +195,11 @@ class DemoRun {
     }
     if (common_.quiet) argv.push_back("-q");
     argv.insert(argv.end(), args.begin(), args.end());
-    if (!has_command(name)) {
-      say(fmt::format("== {}: skipped, this build of rivulet has no `{}` command yet", name, name));
+    const std::vector<std::string> missing = missing_options(root_, name, args);
+    if (!missing.empty()) {
+      std::string list;
+      for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+      say(fmt::format("== {}: skipped, this build's `rivulet {}` lacks {}", name, name, list));
       skipped_.push_back(name);
       return;
     }
@@ -186,10 +210,10 @@ class DemoRun {
       throw Error(fmt::format("demo: step '{}' failed (exit status {}); the command was:\n  {}",
                               name, rc, shell_quote(argv)));
     }
-    Stage stage{name, seconds_since(start), argv, ""};
-    if (!wrote_dir.empty()) {
-      stage.wrote = fmt::format("{} {}  {}", count_files(out_ / wrote_dir, wrote_ext),
-                                wrote_ext.substr(1), wrote_pattern);
+    Stage stage{name, seconds_since(start), argv, {}};
+    for (const std::string& o : outputs) {
+      if (o.find('#') == std::string::npos && !fs::exists(o)) continue;
+      stage.wrote.push_back(describe_files(o, options_.frames));
     }
     stages_.push_back(stage);
   }
@@ -199,7 +223,7 @@ class DemoRun {
                 {"sim", "--config", path("demo.yaml"), "--frames", frames_, "--aov",
                  path("aov/drops.####.exr"), "--vdb", path("vdb/drops.####.vdb"), "--resolution",
                  options_.resolution},
-                "aov", ".exr", path("aov/drops.####.exr"));
+                {path("aov/drops.####.exr"), path("vdb/drops.####.vdb")});
   }
 
   void run_comp() {
@@ -208,7 +232,7 @@ class DemoRun {
                  comp::kStreetPlateColorspace, "--aov", path("aov/drops.####.exr"), "--mode",
                  "refract", "--trails", "12", "--frames", frames_, "--out",
                  path("comp/wet.####.exr"), "--out-colorspace", "ACEScg"},
-                "comp", ".exr", path("comp/wet.####.exr"));
+                {path("comp/wet.####.exr")});
   }
 
   void run_review() {
@@ -229,7 +253,9 @@ class DemoRun {
       args.push_back("--movie");
       args.push_back(path("review/wet.mp4"));
     }
-    run_rivulet("review", args, "review", ".jpg", path("review/wet.####.jpg"));
+    run_rivulet(
+        "review", args,
+        {path("review/wet.####.jpg"), path("review/contact-sheet.png"), path("review/wet.mp4")});
   }
 
   void report() const {
@@ -249,15 +275,16 @@ class DemoRun {
     std::cout << fmt::format("\nrivulet demo: {} frames at {} in {:.1f} s\n", options_.frames,
                              options_.resolution, total);
     for (const Stage& s : stages_) {
-      std::cout << fmt::format("  {:<7} {:>6.1f} s   {}\n", s.name, s.seconds, s.wrote);
-    }
-    if (has_stage("review")) {
-      std::cout << fmt::format("  also: {}", path("review/contact-sheet.png"));
-      if (fs::exists(out_ / "review/wet.mp4")) std::cout << ", " << path("review/wet.mp4");
-      std::cout << "\n";
+      for (std::size_t k = 0; k < s.wrote.size(); ++k) {
+        if (k == 0) {
+          std::cout << fmt::format("  {:<7} {:>6.1f} s   {}\n", s.name, s.seconds, s.wrote[k]);
+        } else {
+          std::cout << fmt::format("  {:<7} {:>6}     {}\n", "", "", s.wrote[k]);
+        }
+      }
     }
     for (const std::string& s : skipped_) {
-      std::cout << fmt::format("  {:<7} skipped (no `rivulet {}` in this build)\n", s, s);
+      std::cout << fmt::format("  {:<7} skipped (not in this build of rivulet)\n", s);
     }
     std::cout << "\nTo redo each step by hand:\n";
     for (const Stage& s : stages_) {
@@ -266,15 +293,9 @@ class DemoRun {
     std::cout.flush();
   }
 
-  bool has_stage(const std::string& name) const {
-    for (const Stage& s : stages_) {
-      if (s.name == name) return true;
-    }
-    return false;
-  }
-
   DemoOptions options_;
   const CommonOptions& common_;
+  const CLI::App& root_;
   Resolution res_;
   fs::path out_;
   std::string frames_;
@@ -299,7 +320,7 @@ void setup_demo(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--rain-mm-h", options->rain_mm_h, "Rain rate in mm/h (0 to 500)")
       ->capture_default_str();
   cmd->add_flag("--no-movie", options->no_movie, "No MP4, even where ffmpeg is installed");
-  cmd->callback([options, &common] { DemoRun(*options, common).run(); });
+  cmd->callback([options, &common, &app] { DemoRun(*options, common, app).run(); });
 }
 
 RIVULET_COMMAND("demo", setup_demo);
