@@ -186,8 +186,20 @@ class DemoRun {
   }
 
   // Runs `rivulet ARGS...` as a child of this executable and records it as a stage.
-  void run_rivulet(const std::string& name, const std::vector<std::string>& args,
-                   const std::vector<std::string>& outputs) {
+  // `optional` holds option/value pairs the step can do without (left out, with a note, when
+  // this build's command lacks the option).
+  void run_rivulet(const std::string& name, std::vector<std::string> args,
+                   const std::vector<std::string>& outputs,
+                   const std::vector<std::string>& optional = {}) {
+    for (std::size_t k = 0; k + 1 < optional.size(); k += 2) {
+      if (missing_options(root_, name, {optional[k]}).empty()) {
+        args.push_back(optional[k]);
+        args.push_back(optional[k + 1]);
+      } else {
+        say(fmt::format("== {}: this build's `rivulet {}` has no {}; going on without it", name,
+                        name, optional[k]));
+      }
+    }
     std::vector<std::string> argv{"rivulet"};
     if (common_.threads > 0) {
       argv.push_back("--threads");
@@ -221,9 +233,9 @@ class DemoRun {
   void run_sim() {
     run_rivulet("sim",
                 {"sim", "--config", path("demo.yaml"), "--frames", frames_, "--aov",
-                 path("aov/drops.####.exr"), "--vdb", path("vdb/drops.####.vdb"), "--resolution",
-                 options_.resolution},
-                {path("aov/drops.####.exr"), path("vdb/drops.####.vdb")});
+                 path("aov/drops.####.exr"), "--resolution", options_.resolution},
+                {path("aov/drops.####.exr"), path("vdb/drops.####.vdb")},
+                {"--vdb", path("vdb/drops.####.vdb")});
   }
 
   void run_comp() {
