@@ -1,6 +1,9 @@
 // Tests of resolving configs against a schema: typed values and defaults, animated values, list
 // items, and the exact error texts users see (unknown keys with suggestions, ranges, types).
 #include <array>
+#include <stdexcept>
+
+#include <oneapi/tbb/parallel_for.h>
 
 #include <gtest/gtest.h>
 
@@ -127,6 +130,43 @@ TEST(ConfigErrors, ListItemKeys) {
   EXPECT_EQ(error_of("drops:\n  - {volum_ul: 1}\n"),
             "c.yaml:2:6: unknown key 'drops[0].volum_ul'; did you mean 'drops[0].volume_ul'?");
   EXPECT_EQ(error_of("drops:\n  - 5\n"), "c.yaml:2:5: drops[0]: expected a map of keys, got '5'");
+}
+
+TEST(ConfigSchema, IncludeCombinesModules) {
+  Schema sim;
+  sim.number("pane.tilt_deg", 90, 0, 180);
+  Schema comp;
+  comp.string("comp.mode", "refract", {"distort", "refract"})
+      .list("drops", Schema().number("volume_ul", 1, 0, 10));
+  Schema all;
+  all.include(sim).include(comp);
+  const ResolvedConfig c = all.resolve(Config::load_string(
+      "pane: {tilt_deg: 45}\ncomp: {mode: distort}\ndrops: [{}]\n", "c.yaml", {}));
+  EXPECT_DOUBLE_EQ(c.number("pane.tilt_deg"), 45);
+  EXPECT_EQ(c.string("comp.mode"), "distort");
+  EXPECT_DOUBLE_EQ(c.list("drops").at(0).number("volume_ul"), 1);
+  EXPECT_THROW(all.include(sim), std::logic_error);
+}
+
+TEST(ConfigSchema, ProgrammingErrorsAreLogicErrors) {
+  Schema s;
+  s.number("pane.tilt_deg", 90, 0, 180);
+  EXPECT_THROW(s.number("pane.tilt_deg", 1, 0, 2), std::logic_error);
+  EXPECT_THROW(s.number("pane", 1, 0, 2), std::logic_error);
+  EXPECT_THROW(s.number("pane.tilt_deg.x", 1, 0, 2), std::logic_error);
+  EXPECT_THROW(s.number("air.humidity", 2, 0, 1), std::logic_error);  // default out of range
+  const ResolvedConfig c = s.resolve(Config::load_string("", "c.yaml", {}));
+  EXPECT_THROW(c.number("no.such.key"), std::logic_error);
+  EXPECT_THROW(c.string("pane"), std::logic_error);
+}
+
+TEST(ConfigSchema, ConcurrentReadsGiveTheSameValues) {
+  const ResolvedConfig c = resolve("pane: {tilt_deg: 33}\n");
+  std::vector<double> seen(64);
+  tbb::parallel_for(0, 64, [&](int i) {
+    for (int k = 0; k < 200; ++k) seen[i] = c.number("pane.tilt_deg") + c.number("air.humidity");
+  });
+  for (const double v : seen) EXPECT_DOUBLE_EQ(v, 33.5);
 }
 
 }  // namespace

@@ -109,6 +109,9 @@ class Schema {
                         double min, double max, const std::string& help = "");
   /// A list of maps whose items are checked against `item` (keys relative to the item).
   Schema& list(const std::string& key, Schema item, const std::string& help = "");
+  /// Adds every key of `other` (one module's keys into the schema of a whole command). A key in
+  /// both is a programming error (std::logic_error).
+  Schema& include(const Schema& other);
 
   /// Validates `config` and fills defaults. Throws ConfigError naming location, key, value,
   /// and range or nearest valid key.
@@ -124,6 +127,7 @@ class Schema {
 };
 
 /// A validated config: typed getters by dotted key (a key not in the schema is a logic error).
+/// The getters only read, so one ResolvedConfig may be read from several threads at once.
 class ResolvedConfig {
  public:
   double number(const std::string& key) const;

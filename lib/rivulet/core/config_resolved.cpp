@@ -53,8 +53,16 @@ YAML::Node get_path(const YAML::Node& root, const std::string& key) {
     const std::size_t dot = key.find('.', start);
     const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    YAML::Node child = static_cast<const YAML::Node&>(node)[part];
-    if (!child) return YAML::Node(YAML::NodeType::Undefined);
+    // Iterating, not operator[]: yaml-cpp's lookup by key allocates in the tree's shared memory,
+    // which would make concurrent reads of one ResolvedConfig a data race.
+    YAML::Node child(YAML::NodeType::Undefined);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (it->first.Scalar() == part) {
+        child.reset(it->second);
+        break;
+      }
+    }
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     if (dot == std::string::npos) return child;
     node.reset(child);
     start = dot + 1;

@@ -427,6 +427,12 @@ Schema& Schema::add(KeySpec spec) {
   return *this;
 }
 
+Schema& Schema::include(const Schema& other) {
+  for (const auto& spec : other.keys_) add(spec);
+  for (const auto& [key, item] : other.items_) items_.insert_or_assign(key, item);
+  return *this;
+}
+
 const Schema* Schema::item_schema(const std::string& list_key) const {
   const auto it = items_.find(list_key);
   return it == items_.end() ? nullptr : &it->second;
