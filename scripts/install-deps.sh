@@ -14,7 +14,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openexr libopenvdb-tools python3-openvdb python3-openimageio
-  ffmpeg clang-format
+  ffmpeg fonts-dejavu-core clang-format
 )
 
 missing=()

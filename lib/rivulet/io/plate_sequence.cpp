@@ -39,7 +39,10 @@ std::string to_string(MissingFrames policy) {
 
 PlateSequence::PlateSequence(const std::string& pattern, const std::string& frame_list,
                              PlateSequenceOptions options)
-    : pattern_(core::FramePattern::parse(pattern)), options_(std::move(options)) {
+    : text_(pattern), options_(std::move(options)) {
+  std::error_code ec;
+  literal_ = std::filesystem::is_regular_file(pattern, ec);
+  if (!literal_) pattern_ = core::FramePattern::parse(pattern);
   if (pattern_.has_token()) on_disk_ = pattern_.frames_on_disk();
   if (!frame_list.empty()) {
     frames_ = core::parse_frame_list(frame_list);
@@ -54,7 +57,7 @@ PlateSequence::PlateSequence(const std::string& pattern, const std::string& fram
 }
 
 std::string PlateSequence::path_of(int frame) const {
-  return pattern_.expand(frame);
+  return literal_ ? text_ : pattern_.expand(frame);
 }
 
 std::optional<int> PlateSequence::nearest_existing(int frame, bool earlier_first) const {
@@ -83,7 +86,7 @@ Plate PlateSequence::read(int frame, PlateSource* source) const {
   if (!stand_in) {
     throw FrameError(fmt::format(
         "plate frame {} is missing ('{}') and no frame of '{}' exists to take its place", frame,
-        path, pattern_.text()));
+        path, text_));
   }
   Plate plate = with_context(fmt::format("standing in for missing plate frame {}", frame),
                              [&] { return read_plate(path_of(*stand_in), options_.read); });

@@ -32,14 +32,15 @@ enum class PlateSource { file, held, black };
 
 class PlateSequence {
  public:
-  /// `pattern`: a frame pattern or one file name. `frame_list`: oiiotool grammar ("1-8",
+  /// `pattern`: a frame pattern or one file name (a name of an existing file is taken as that
+  /// file, even when it holds `#`, `@` or `%`). `frame_list`: oiiotool grammar ("1-8",
   /// "1001-1100x2"); empty means every frame on disk (or the one file). Throws FrameError when
   /// no frame is given and none is found, naming the pattern.
   PlateSequence(const std::string& pattern, const std::string& frame_list,
                 PlateSequenceOptions options = {});
 
   const std::vector<int>& frames() const { return frames_; }
-  bool single_file() const { return !pattern_.has_token(); }
+  bool single_file() const { return literal_ || !pattern_.has_token(); }
   const core::FramePattern& pattern() const { return pattern_; }
   /// The file of `frame` (the one file for a single-file plate).
   std::string path_of(int frame) const;
@@ -54,6 +55,8 @@ class PlateSequence {
  private:
   std::optional<int> nearest_existing(int frame, bool earlier_first) const;
 
+  std::string text_;
+  bool literal_ = false;
   core::FramePattern pattern_;
   std::vector<int> frames_;
   std::vector<int> on_disk_;

@@ -1,0 +1,330 @@
+// `rivulet review`: plates or comp frames through an OCIO display/view into PNG/JPEG/TIFF/DPX
+// review images, with optional burn-in, a contact sheet, and an MP4 made by Debian's ffmpeg run
+// without a shell (issue 5; DESIGN.md "Colour", "Compositing" step 8).
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <OpenEXR/ImfRationalAttribute.h>
+#include <fmt/format.h>
+
+#include "cli/child_process.h"
+#include "cli/command.h"
+#include "rivulet/color/color_system.h"
+#include "rivulet/color/primaries.h"
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/error.h"
+#include "rivulet/core/frames.h"
+#include "rivulet/core/progress.h"
+#include "rivulet/io/contact_sheet.h"
+#include "rivulet/io/plate_sequence.h"
+#include "rivulet/io/review_image.h"
+
+namespace rivulet::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReviewOptions {
+  std::string in;
+  std::string frames;
+  std::string in_colorspace;
+  std::string ocio;
+  std::string display;
+  std::string view;
+  std::string out;
+  std::string plate_layer;
+  std::string plate_view;
+  std::string missing_frames = "error";
+  bool burn_in = false;
+  std::string shot;
+  std::string contact_sheet;
+  int contact_columns = 4;
+  int contact_width = 320;
+  std::string movie;
+  double fps = 0;
+  int bits = 0;
+  bool alpha = false;
+  bool no_clobber = false;
+};
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+// Frames written for ffmpeg, removed afterwards whatever happens.
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& beside) {
+    const fs::path p(beside);
+    path_ = p.parent_path() / fmt::format(".{}.rivulet-frames-{}", p.filename().string(), getpid());
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+    fs::create_directories(path_, ec);
+    if (ec) throw IoError(fmt::format("cannot create '{}': {}", path_.string(), ec.message()));
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string file(std::size_t n) const {
+    return (path_ / fmt::format("f.{:06d}.png", n)).string();
+  }
+  std::string pattern() const { return (path_ / "f.%06d.png").string(); }
+
+ private:
+  fs::path path_;
+};
+
+double frame_rate(const ReviewOptions& o, const io::Plate& first) {
+  if (o.fps > 0) return o.fps;
+  if (const auto* a = first.find_attribute("framesPerSecond")) {
+    if (const auto* r = dynamic_cast<const Imf::RationalAttribute*>(a->value.get())) {
+      if (r->value().d > 0 && r->value().n > 0) return double(r->value());
+    }
+  }
+  return 24.0;
+}
+
+std::string transfer_tag(const std::string& display) {
+  if (display.find("sRGB") != std::string::npos) return "iec61966-2-1";
+  if (display.find("1886") != std::string::npos || display.find("709") != std::string::npos)
+    return "bt709";
+  return "";
+}
+
+void make_movie(const ReviewOptions& o, const std::string& ffmpeg, const TempFolder& frames,
+                double fps, const CommonOptions& common) {
+  core::AtomicFile movie(o.movie);
+  std::vector<std::string> argv = {ffmpeg,
+                                   "-nostdin",
+                                   "-hide_banner",
+                                   "-loglevel",
+                                   "error",
+                                   "-y",
+                                   "-framerate",
+                                   fmt::format("{}", fps),
+                                   "-i",
+                                   frames.pattern(),
+                                   "-c:v",
+                                   "libx264",
+                                   "-pix_fmt",
+                                   "yuv420p",
+                                   "-vf",
+                                   "scale=trunc(iw/2)*2:trunc(ih/2)*2:out_color_matrix=bt709",
+                                   "-colorspace",
+                                   "bt709",
+                                   "-color_primaries",
+                                   "bt709"};
+  if (const std::string trc = transfer_tag(o.display); !trc.empty()) {
+    argv.insert(argv.end(), {"-color_trc", trc});
+  }
+  argv.insert(argv.end(), {"-movflags", "+faststart", movie.temp_path()});
+  if (common.verbosity > 0) std::cerr << "rivulet: " << shell_quote(argv) << "\n";
+  const int status = run_child(ffmpeg, argv);
+  if (status != 0) {
+    throw IoError(fmt::format("--movie '{}': ffmpeg failed with status {} (command: {})", o.movie,
+                              status, shell_quote(argv)));
+  }
+  movie.commit();
+}
+
+void run_review(const ReviewOptions& o, const CommonOptions& common) {
+  if (o.out.empty() && o.contact_sheet.empty() && o.movie.empty()) {
+    throw UsageError("review: nothing to write; give --out, --contact-sheet or --movie");
+  }
+  const auto colors =
+      color::ColorSystem::load(o.ocio.empty() ? std::nullopt : std::optional<std::string>(o.ocio));
+  const std::string in_space = o.in_colorspace.empty() ? colors.scene_linear() : o.in_colorspace;
+  colors.require_colorspace(in_space);
+  const std::string display = o.display.empty() ? colors.default_display() : o.display;
+  const std::string view = o.view.empty() ? colors.default_view(display) : o.view;
+  colors.require_display_view(display, view);
+
+  io::PlateSequenceOptions seq_options;
+  seq_options.read.selection = {o.plate_layer, o.plate_view};
+  seq_options.missing = io::parse_missing_frames(o.missing_frames);
+  const io::PlateSequence sequence(o.in, o.frames, seq_options);
+  const auto& frames = sequence.frames();
+
+  std::optional<core::FramePattern> out_pattern;
+  if (!o.out.empty()) {
+    out_pattern = core::FramePattern::parse(o.out);
+    io::check_review_format(o.out);
+    if (!out_pattern->has_token() && frames.size() > 1) {
+      throw UsageError(fmt::format(
+          "--out '{}' names one file but {} frames are read; use a pattern such as review.####.jpg",
+          o.out, frames.size()));
+    }
+  }
+  std::vector<std::string> outputs;
+  for (int frame : frames) {
+    if (!out_pattern) break;
+    const std::string path = out_pattern->expand(frame);
+    for (int f : frames) {
+      if (same_file(path, sequence.path_of(f))) {
+        throw UsageError(
+            fmt::format("--out '{}' would overwrite the input '{}'", path, sequence.path_of(f)));
+      }
+    }
+    if (o.no_clobber && fs::exists(path)) {
+      throw UsageError(fmt::format("--no-clobber: '{}' exists", path));
+    }
+    outputs.push_back(path);
+  }
+  if (!outputs.empty()) core::check_writable(outputs.front());
+  if (!o.contact_sheet.empty()) {
+    io::check_review_format(o.contact_sheet);
+    core::check_writable(o.contact_sheet);
+  }
+  std::string ffmpeg;
+  if (!o.movie.empty()) {
+    ffmpeg = find_in_path("ffmpeg");
+    if (ffmpeg.empty()) {
+      throw UsageError(fmt::format(
+          "--movie '{}' needs ffmpeg, which is not on PATH (install Debian's ffmpeg package)",
+          o.movie));
+    }
+    core::check_writable(o.movie);
+  }
+  if ((o.burn_in || !o.shot.empty()) && io::burn_in_font().empty()) {
+    throw UsageError("--burn-in needs a font: install Debian's fonts-dejavu-core");
+  }
+
+  std::optional<TempFolder> movie_frames;
+  if (!o.movie.empty()) movie_frames.emplace(o.movie);
+  io::ContactSheet sheet(o.contact_columns, o.contact_width);
+  std::vector<std::string> warnings;
+  std::set<std::string> warned;
+  auto warn = [&](const std::string& text) {
+    if (!warned.insert(text).second) return;
+    warnings.push_back(text);
+    if (!common.quiet) std::cerr << "rivulet WARNING: " << text << "\n";
+  };
+  long nonfinite = 0;
+  double fps = 24.0;
+  core::Progress progress("frame", static_cast<int>(frames.size()), common.quiet);
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    const int frame = frames[n];
+    io::PlateSource source = io::PlateSource::file;
+    const io::Plate plate = sequence.read(frame, &source);
+    if (n == 0) fps = frame_rate(o, plate);
+    if (source != io::PlateSource::file) {
+      warn(fmt::format("plate frame {} is missing ('{}'); {} in its place", frame,
+                       sequence.path_of(frame),
+                       source == io::PlateSource::held ? "held the nearest frame" : "black"));
+    }
+    if (plate.nonfinite_replaced > 0) {
+      nonfinite += plate.nonfinite_replaced;
+      warn(fmt::format("plate '{}': replaced {} NaN/Inf values", plate.path,
+                       plate.nonfinite_replaced));
+    }
+    if (plate.chromaticities) {
+      const auto& c = *plate.chromaticities;
+      const color::Chromaticities declared{{c[0], c[1]}, {c[2], c[3]}, {c[4], c[5]}, {c[6], c[7]}};
+      if (auto mismatch = color::chromaticities_mismatch(colors, in_space, declared)) {
+        warn(fmt::format("plate '{}': {}", plate.path, *mismatch));
+      }
+    }
+    io::RgbaImage image = io::display_window_image(plate);
+    colors.display_view(image.rgba.data(), image.width, image.height, 4, in_space, display, view);
+    if (o.burn_in || !o.shot.empty()) {
+      const std::string label = o.shot.empty() ? fmt::format("frame {}", frame)
+                                               : fmt::format("{}   frame {}", o.shot, frame);
+      io::burn_in(image, {label});
+    }
+    io::ReviewImageOptions write_options;
+    write_options.bits = o.bits;
+    write_options.alpha = o.alpha;
+    write_options.colorspace = display;
+    write_options.description = common.command_line;
+    write_options.metadata = plate.metadata;
+    if (!outputs.empty()) io::write_review_image(outputs[n], image, write_options);
+    if (movie_frames) {
+      io::ReviewImageOptions png;
+      png.bits = 8;
+      io::write_review_image(movie_frames->file(n), image, png);
+    }
+    if (!o.contact_sheet.empty()) sheet.add(image, fmt::format("{}", frame));
+    progress.step(std::to_string(frame));
+  }
+  progress.finish();
+  if (!o.contact_sheet.empty()) {
+    io::ReviewImageOptions sheet_options;
+    sheet_options.colorspace = display;
+    sheet_options.description = common.command_line;
+    io::write_review_image(o.contact_sheet, sheet.compose(), sheet_options);
+  }
+  if (movie_frames) make_movie(o, ffmpeg, *movie_frames, fps, common);
+
+  nlohmann::json summary = {{"command", "review"},
+                            {"in", o.in},
+                            {"in_colorspace", in_space},
+                            {"ocio", colors.config().path},
+                            {"display", display},
+                            {"view", view},
+                            {"frames", frames},
+                            {"outputs", outputs},
+                            {"nonfinite_replaced", nonfinite},
+                            {"warnings", warnings}};
+  if (!o.contact_sheet.empty()) summary["contact_sheet"] = o.contact_sheet;
+  if (!o.movie.empty()) summary["movie"] = o.movie;
+  write_json_summary(common, summary);
+  if (!common.quiet) {
+    std::cerr << fmt::format("rivulet review: {} frame(s) through '{}' / '{}' from '{}'\n",
+                             frames.size(), display, view, in_space);
+  }
+}
+
+void setup_review(CLI::App& app, CommonOptions& common) {
+  auto options = std::make_shared<ReviewOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "review", "Plates or comp frames through an OCIO display/view into review images");
+  cmd->add_option("--in", options->in, "Input: a sequence (comp.####.exr, %04d, @) or one file")
+      ->required();
+  cmd->add_option("--frames", options->frames,
+                  "Frames to read, oiiotool grammar (1-100, 1-100x2, 1,5,10-20); default: "
+                  "every frame on disk");
+  cmd->add_option("--in-colorspace", options->in_colorspace,
+                  "Colour space of the input (default: the config's scene_linear role)");
+  cmd->add_option("--ocio", options->ocio, "OCIO config (default: $OCIO, else the project's)");
+  cmd->add_option("--display", options->display, "OCIO display (default: the config's first)");
+  cmd->add_option("--view", options->view, "OCIO view (default: the display's first)");
+  cmd->add_option("--out", options->out,
+                  "Output images (review.####.jpg): .png .jpg .tif .dpx, written atomically");
+  cmd->add_option("--plate-layer", options->plate_layer, "EXR layer to read (default: RGBA)");
+  cmd->add_option("--plate-view", options->plate_view,
+                  "View of a multi-view EXR (default: the default view)");
+  cmd->add_option("--missing-frames", options->missing_frames,
+                  "A missing input frame is an error, or black, or holds the nearest earlier")
+      ->check(CLI::IsMember({"error", "black", "hold"}));
+  cmd->add_flag("--burn-in", options->burn_in, "Burn the frame number into each image");
+  cmd->add_option("--shot", options->shot, "Shot name to burn in (implies --burn-in)");
+  cmd->add_option("--contact-sheet", options->contact_sheet, "Also write a contact sheet image");
+  cmd->add_option("--contact-columns", options->contact_columns, "Thumbnails per row")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--contact-width", options->contact_width, "Thumbnail width in pixels")
+      ->check(CLI::Range(16, 4096));
+  cmd->add_option("--movie", options->movie, "Also write an H.264 MP4 (needs ffmpeg)");
+  cmd->add_option("--fps", options->fps,
+                  "Movie frame rate (default: the plate's framesPerSecond, else 24)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--bits", options->bits, "Bits per channel: 8, 10 (DPX), 16 (default: format's)")
+      ->check(CLI::IsMember({8, 10, 16}));
+  cmd->add_flag("--alpha", options->alpha, "Keep alpha in PNG/TIFF/DPX outputs");
+  cmd->add_flag("--no-clobber", options->no_clobber, "Refuse to overwrite existing outputs");
+  cmd->callback([options, &common] { run_review(*options, common); });
+}
+
+}  // namespace
+
+RIVULET_COMMAND("review", setup_review);
+
+}  // namespace rivulet::cli

@@ -1,0 +1,66 @@
+/// @file review_image.h
+/// @brief Review images (issue 5, DESIGN.md "Compositing" step 8): a plate or comp frame cut to
+/// its display window, optional burn-in text, and PNG/JPEG/TIFF/DPX output through OIIO's
+/// ImageOutput, written atomically. The display/view transform itself is color::ColorSystem's.
+///
+///   auto image = io::display_window_image(plate);                  // RGBA over the format
+///   colors.display_view(image.rgba.data(), image.width, image.height, 4, "ACEScg",
+///                       "sRGB - Display", "ACES 1.0 - SDR Video");
+///   io::burn_in(image, {"shot010  frame 1001"});
+///   io::write_review_image("review.1001.jpg", image, {});
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rivulet/io/plate.h"
+
+namespace rivulet::io {
+
+/// Interleaved float RGBA, `width`×`height`, rows top to bottom.
+struct RgbaImage {
+  int width = 0, height = 0;
+  std::vector<float> rgba;
+  float* pixel(int x, int y) { return &rgba[(std::size_t(y) * width + x) * 4]; }
+  const float* pixel(int x, int y) const { return &rgba[(std::size_t(y) * width + x) * 4]; }
+};
+
+/// The plate over its display window: pixels outside the data window are black and
+/// transparent; data outside the display window is cut off.
+RgbaImage display_window_image(const Plate& plate);
+
+/// The font burn-in uses: DejaVu Sans from Debian's fonts-dejavu-core, found by path or by
+/// OIIO's font search; "" when none is found.
+std::string burn_in_font();
+
+/// Where burn-in text goes.
+enum class TextCorner { bottom_left, top_left };
+
+/// Draws `lines` of white text with a dark shadow in a corner, sized to the image height.
+/// Throws IoError when no font is found (naming the package to install).
+void burn_in(RgbaImage& image, const std::vector<std::string>& lines,
+             TextCorner corner = TextCorner::bottom_left);
+
+/// How a review image is written.
+struct ReviewImageOptions {
+  int bits = 0;  ///< 8, 10 (DPX), 16; 0: the format's usual depth (8 for PNG/JPEG, 16 for TIFF, 10
+                 ///< for DPX)
+  bool alpha = false;  ///< keep the alpha channel (PNG, TIFF, DPX)
+  int jpeg_quality = 95;
+  std::string colorspace;                ///< written as oiio:ColorSpace (the display's name)
+  std::string description;               ///< ImageDescription, e.g. the command line
+  std::vector<PlateAttribute> metadata;  ///< timeCode and framesPerSecond are written
+};
+
+/// The file formats review images may be written in, by extension (".png", ".jpg", ".jpeg",
+/// ".tif", ".tiff", ".dpx"). Throws UsageError naming `path` for any other.
+void check_review_format(const std::string& path);
+
+/// Writes `image` to `path` through a temporary file renamed into place. Throws IoError.
+void write_review_image(const std::string& path, const RgbaImage& image,
+                        const ReviewImageOptions& options);
+
+/// Resizes `image` to `width` pixels wide, keeping its aspect (OIIO's resize filter).
+RgbaImage resized(const RgbaImage& image, int width);
+
+}  // namespace rivulet::io
