@@ -22,13 +22,17 @@ bool have_plates() {
   return std::filesystem::is_directory(kPlates);
 }
 
-// The first "Stats Avg:" value oiiotool prints.
+// The first "Stats Avg:" value oiiotool prints, in 0-1 (integer images print "(of 65535)").
 double avg_from(const std::string& output) {
   const auto at = output.find("Stats Avg:");
   if (at == std::string::npos) return -1;
   double v = -1;
   std::sscanf(output.c_str() + at, "Stats Avg: %lf", &v);
-  return v;
+  const auto line_end = output.find('\n', at);
+  const auto of = output.find("(of ", at);
+  double full = 1;
+  if (of != std::string::npos && of < line_end) std::sscanf(output.c_str() + of, "(of %lf", &full);
+  return v / full;
 }
 
 const std::string kReview =
@@ -58,7 +62,7 @@ TEST(ReviewCommand, SequenceWithFramesContactSheetAndBurnIn) {
   TempDir dir("review-seq");
   const auto r = run_shell(
       "for f in 1001 1002 1003 1004; do oiiotool --pattern fill:left=0.1,0.1,0.1:right=0.9,0.5,0.2 "
-      "96x48 3 -d half -o in.$f.exr; done\n" +
+      "96x48 3 -d half -o in.$f.exr; done\nmkdir out\n" +
           kReview +
           "--in in.####.exr --frames 1002-1004 --out out/r.####.jpg --burn-in --shot sh010 "
           "--contact-sheet sheet.png --contact-columns 2 --contact-width 64 --json s.json -q\n"
