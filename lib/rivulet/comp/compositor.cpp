@@ -237,8 +237,11 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
         }
         c[3] = finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]);
         if (st && a >= 0.5f) {
-          st[0] = static_cast<float>(s.sample_px.x * inv_w);
-          st[1] = static_cast<float>(1.0 - s.sample_px.y * inv_h);
+          // Where no light gets through (total internal reflection) the map points outside the
+          // image, which STMap tools read as black: the dark rim.
+          const bool dark = !(s.transmittance > 0);
+          st[0] = dark ? -1.0f : static_cast<float>(s.sample_px.x * inv_w);
+          st[1] = dark ? -1.0f : static_cast<float>(1.0 - s.sample_px.y * inv_h);
         }
         if (defocus) {
           float* d = drops_buf.at(x, y);
