@@ -35,30 +35,32 @@ fs::path temp_dir() {
 }
 
 // A plate with photographic-scale structure: waves of 60 px over the gradient.
-ImageRgba wavy_plate(int w, int h) {
-  ImageRgba img = gradient_plate(w, h);
+io::Plate wavy_plate(int w, int h) {
+  io::Plate img = gradient_plate(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      img.at(x, y)[2] = static_cast<float>(0.45 + 0.35 * std::sin(x * 0.1) * std::cos(y * 0.07));
+      img.pixel(x, y)[2] = static_cast<float>(0.45 + 0.35 * std::sin(x * 0.1) * std::cos(y * 0.07));
     }
   }
   return img;
 }
 
-void write_plain_exr(const std::string& path, const ImageRgba& img) {
-  Imf::Header header(img.display.width(), img.display.height());
-  header.dataWindow() = Imath::Box2i({img.data.x0, img.data.y0}, {img.data.x1, img.data.y1});
+void write_plain_exr(const std::string& path, const io::Plate& img) {
+  Imf::Header header(box_width(img.display_window), box_height(img.display_window));
+  header.dataWindow() = Imath::Box2i({img.data_window.min_x, img.data_window.min_y},
+                                     {img.data_window.max_x, img.data_window.max_y});
   Imf::FrameBuffer fb;
   const char* names[3] = {"R", "G", "B"};
   const Imath::Box2i dw = header.dataWindow();
   for (int c = 0; c < 3; ++c) {
     header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-    fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, img.rgba.data() + c, dw, 16,
-                                         16 * static_cast<std::size_t>(img.data.width())));
+    fb.insert(names[c],
+              Imf::Slice::Make(Imf::FLOAT, img.rgba.data() + c, dw, 16,
+                               16 * static_cast<std::size_t>(box_width(img.data_window))));
   }
   Imf::OutputFile out(path.c_str(), header);
   out.setFrameBuffer(fb);
-  out.writePixels(img.data.height());
+  out.writePixels(box_height(img.data_window));
 }
 
 // Reads channels `names` of `path` over its data window as floats.
@@ -81,7 +83,7 @@ std::vector<std::vector<float>> read_channels(const std::string& path,
 }
 
 struct Shot {
-  ImageRgba plate = wavy_plate(400, 200);
+  io::Plate plate = wavy_plate(400, 200);
   WaterField water{400, 200, 0.4, 0.2};
   PaneGeometry geometry{400, 200, glass(0.4, 0.2), CameraSpec{}};
   LayerSet layers{true, true, true};
@@ -97,7 +99,7 @@ struct Shot {
 
 TEST(CompExrWriter, KeepsWindowsMetadataAndChannels) {
   Shot s;
-  s.plate = ImageRgba({0, 0, 399, 199}, {40, 30, 350, 170});
+  s.plate = blank_image({0, 0, 399, 199}, {40, 30, 350, 170});
   std::fill(s.plate.rgba.begin(), s.plate.rgba.end(), 0.5f);
   add_cap(s.water, 0.02, 0.02, 0.01, 60, field::DropsFace::Far);
   const CompResult r = s.run();

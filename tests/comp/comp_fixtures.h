@@ -3,18 +3,18 @@
 
 #include <cmath>
 
-#include "rivulet/comp/image_rgba.h"
 #include "rivulet/comp/pane_geometry.h"
+#include "rivulet/comp/pixel_boxes.h"
 #include "rivulet/comp/water_field.h"
 
 namespace rivulet::comp::testing {
 
 /// A plate whose red channel rises left to right (x / width), green top to bottom, blue 0.25.
-inline ImageRgba gradient_plate(int width, int height) {
-  ImageRgba img({0, 0, width - 1, height - 1}, {0, 0, width - 1, height - 1});
+inline io::Plate gradient_plate(int width, int height) {
+  io::Plate img = blank_image({0, 0, width - 1, height - 1}, {0, 0, width - 1, height - 1});
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      float* p = img.at(x, y);
+      float* p = img.pixel(x, y);
       p[0] = (x + 0.5f) / width;
       p[1] = (y + 0.5f) / height;
       p[2] = 0.25f;

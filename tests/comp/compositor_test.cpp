@@ -18,7 +18,7 @@ using testing::glass;
 using testing::gradient_plate;
 
 struct Frame {
-  ImageRgba plate = gradient_plate(400, 200);
+  io::Plate plate = gradient_plate(400, 200);
   WaterField water{400, 200, 0.4, 0.2};
   PaneGeometry geometry{400, 200, glass(0.4, 0.2), CameraSpec{}};
   LookSettings look;
@@ -32,12 +32,12 @@ struct Frame {
 
 TEST(Compositor, DryPaneGivesThePlateBack) {
   Frame f;
-  f.plate = ImageRgba({0, 0, 399, 199}, {50, 20, 300, 150});
+  f.plate = blank_image({0, 0, 399, 199}, {50, 20, 300, 150});
   for (std::size_t i = 0; i < f.plate.rgba.size(); ++i) f.plate.rgba[i] = 0.001f * (i % 977);
   f.layers = {true, true, true};
   const CompResult r = f.run();
-  EXPECT_EQ(r.beauty.data, f.plate.data);
-  EXPECT_EQ(r.beauty.display, f.plate.display);
+  EXPECT_EQ(r.beauty.data_window, f.plate.data_window);
+  EXPECT_EQ(r.beauty.display_window, f.plate.display_window);
   EXPECT_EQ(0, std::memcmp(r.beauty.rgba.data(), f.plate.rgba.data(),
                            f.plate.rgba.size() * sizeof(float)));
   for (float v : r.drops.rgba) ASSERT_EQ(v, 0.0f);
@@ -54,13 +54,13 @@ TEST(Compositor, GradientIsInvertedInsideAHemisphere) {
   // Red rises with x on the plate; through the drop it falls with x near the axis.
   const int y = 100;
   for (int x = 194; x <= 205; ++x) {
-    EXPECT_LT(r.beauty.at(x + 1, y)[0], r.beauty.at(x, y)[0]) << x;
+    EXPECT_LT(r.beauty.pixel(x + 1, y)[0], r.beauty.pixel(x, y)[0]) << x;
   }
-  EXPECT_LT(r.beauty.at(190, y)[0], r.beauty.at(190, 200 - y)[0] + 1.0f);
+  EXPECT_LT(r.beauty.pixel(190, y)[0], r.beauty.pixel(190, 200 - y)[0] + 1.0f);
   // Outside it the plate is untouched.
-  EXPECT_EQ(r.beauty.at(100, y)[0], f.plate.at(100, y)[0]);
+  EXPECT_EQ(r.beauty.pixel(100, y)[0], f.plate.pixel(100, y)[0]);
   // Green (rising downwards) falls downwards through the drop.
-  EXPECT_LT(r.beauty.at(200, 104)[1], r.beauty.at(200, 96)[1]);
+  EXPECT_LT(r.beauty.pixel(200, 104)[1], r.beauty.pixel(200, 96)[1]);
 }
 
 TEST(Compositor, RimsAreDarkAndLayersCarryCoverage) {
@@ -69,15 +69,15 @@ TEST(Compositor, RimsAreDarkAndLayersCarryCoverage) {
   f.layers = {true, true, true};
   const CompResult r = f.run();
   // Near the rim (total internal reflection) the drop shows only the dim environment.
-  EXPECT_LT(r.beauty.at(217, 100)[0], 0.1f);
-  EXPECT_FLOAT_EQ(r.drops.at(200, 100)[3], 1.0f);
-  EXPECT_FLOAT_EQ(r.drops.at(100, 100)[3], 0.0f);
-  EXPECT_FLOAT_EQ(r.trails.at(200, 100)[3], 0.0f);
+  EXPECT_LT(r.beauty.pixel(217, 100)[0], 0.1f);
+  EXPECT_FLOAT_EQ(r.drops.pixel(200, 100)[3], 1.0f);
+  EXPECT_FLOAT_EQ(r.drops.pixel(100, 100)[3], 0.0f);
+  EXPECT_FLOAT_EQ(r.trails.pixel(200, 100)[3], 0.0f);
   // Premultiplied drops layer over the plate rebuilds the beauty.
   for (const int x : {190, 200, 210, 100}) {
-    const float* d = r.drops.at(x, 100);
-    const float* p = f.plate.at(x, 100);
-    EXPECT_NEAR(d[0] + (1 - d[3]) * p[0], r.beauty.at(x, 100)[0], 1e-6) << x;
+    const float* d = r.drops.pixel(x, 100);
+    const float* p = f.plate.pixel(x, 100);
+    EXPECT_NEAR(d[0] + (1 - d[3]) * p[0], r.beauty.pixel(x, 100)[0], 1e-6) << x;
   }
   EXPECT_GT(r.wet_pixels, 1000);
 }
@@ -119,12 +119,12 @@ TEST(Compositor, SameBitsWhateverTheThreadCount) {
 
 TEST(Compositor, DataWindowGrowsToHoldTheDrops) {
   Frame f;
-  f.plate = ImageRgba({0, 0, 399, 199}, {100, 50, 300, 150});
+  f.plate = blank_image({0, 0, 399, 199}, {100, 50, 300, 150});
   add_cap(f.water, 0.03, 0.03, 0.01, 60, field::DropsFace::Far);  // bottom-left, off the plate
   const CompResult r = f.run();
-  EXPECT_TRUE(r.beauty.data.contains(f.plate.data));
-  EXPECT_LE(r.beauty.data.x0, 20);
-  EXPECT_GE(r.beauty.data.y1, 180);
+  EXPECT_TRUE(contains(r.beauty.data_window, f.plate.data_window));
+  EXPECT_LE(r.beauty.data_window.min_x, 20);
+  EXPECT_GE(r.beauty.data_window.max_y, 180);
 }
 
 TEST(Compositor, FogIsClearedByWater) {
@@ -133,9 +133,9 @@ TEST(Compositor, FogIsClearedByWater) {
   f.look.fog = 0.8;
   const CompResult r = f.run();
   // Fog pulls the red gradient towards its blurred mean (0.5): the left edge brightens...
-  EXPECT_GT(r.beauty.at(40, 100)[0], f.plate.at(40, 100)[0] + 0.15f);
+  EXPECT_GT(r.beauty.pixel(40, 100)[0], f.plate.pixel(40, 100)[0] + 0.15f);
   // ... but the drop's centre is clear: it sees the plate through a nearly flat cap.
-  EXPECT_NEAR(r.beauty.at(200, 100)[0], f.plate.at(200, 100)[0], 0.05f);
+  EXPECT_NEAR(r.beauty.pixel(200, 100)[0], f.plate.pixel(200, 100)[0], 0.05f);
 }
 
 TEST(Compositor, DefocusSpreadsTheDropsAndKeepsTheirAlpha) {
@@ -150,8 +150,8 @@ TEST(Compositor, DefocusSpreadsTheDropsAndKeepsTheirAlpha) {
   for (std::size_t i = 3; i < sharp.drops.rgba.size(); i += 4) a0 += sharp.drops.rgba[i];
   for (std::size_t i = 3; i < soft.drops.rgba.size(); i += 4) a1 += soft.drops.rgba[i];
   EXPECT_NEAR(a1, a0, a0 * 0.01);
-  EXPECT_EQ(sharp.drops.at(200, 100 - 14)[3], 0.0f);
-  EXPECT_GT(soft.drops.at(200, 100 - 14)[3], 0.0f);
+  EXPECT_EQ(sharp.drops.pixel(200, 100 - 14)[3], 0.0f);
+  EXPECT_GT(soft.drops.pixel(200, 100 - 14)[3], 0.0f);
 }
 
 TEST(Compositor, TintAbsorbsWithThickness) {
@@ -161,8 +161,8 @@ TEST(Compositor, TintAbsorbsWithThickness) {
   const CompResult tinted = f.run();
   f.look.tint.reset();
   const CompResult clear = f.run();
-  EXPECT_NEAR(tinted.beauty.at(200, 100)[0], clear.beauty.at(200, 100)[0], 1e-6);
-  EXPECT_LT(tinted.beauty.at(200, 100)[2], 0.5f * clear.beauty.at(200, 100)[2]);
+  EXPECT_NEAR(tinted.beauty.pixel(200, 100)[0], clear.beauty.pixel(200, 100)[0], 1e-6);
+  EXPECT_LT(tinted.beauty.pixel(200, 100)[2], 0.5f * clear.beauty.pixel(200, 100)[2]);
 }
 
 }  // namespace

@@ -6,11 +6,11 @@
 namespace rivulet::comp {
 namespace {
 
-ImageRgba ramp(const PixelWindow& data) {
-  ImageRgba img({0, 0, 63, 63}, data);
-  for (int y = data.y0; y <= data.y1; ++y) {
-    for (int x = data.x0; x <= data.x1; ++x) {
-      float* p = img.at(x, y);
+io::Plate ramp(const io::PixelBox& data) {
+  io::Plate img = blank_image({0, 0, 63, 63}, data);
+  for (int y = data.min_y; y <= data.max_y; ++y) {
+    for (int x = data.min_x; x <= data.max_x; ++x) {
+      float* p = img.pixel(x, y);
       p[0] = static_cast<float>(x);
       p[1] = static_cast<float>(y);
       p[2] = 1.0f;
@@ -21,7 +21,7 @@ ImageRgba ramp(const PixelWindow& data) {
 }
 
 TEST(MipPyramid, PixelCentresAreExact) {
-  const ImageRgba img = ramp({3, 5, 40, 30});
+  const io::Plate img = ramp({3, 5, 40, 30});
   const MipPyramid mip(img);
   const Rgba c = mip.bilinear(10.5, 20.5);
   EXPECT_FLOAT_EQ(c[0], 10.0f);
@@ -31,7 +31,7 @@ TEST(MipPyramid, PixelCentresAreExact) {
 }
 
 TEST(MipPyramid, OutsideDataWindowIsBlack) {
-  const ImageRgba img = ramp({3, 5, 40, 30});
+  const io::Plate img = ramp({3, 5, 40, 30});
   const MipPyramid mip(img);
   const Rgba c = mip.bilinear(2.5, 10.5);
   EXPECT_EQ(c[3], 0.0f);
@@ -40,7 +40,7 @@ TEST(MipPyramid, OutsideDataWindowIsBlack) {
 }
 
 TEST(MipPyramid, LevelOneAveragesTwoByTwo) {
-  const ImageRgba img = ramp({0, 0, 31, 31});
+  const io::Plate img = ramp({0, 0, 31, 31});
   const MipPyramid mip(img);
   // Level-1 texel (2, 3) covers level-0 columns 4-5 and rows 6-7: mean x 4.5, mean y 6.5; its
   // centre is at level-0 coordinate (5, 7).
@@ -51,7 +51,7 @@ TEST(MipPyramid, LevelOneAveragesTwoByTwo) {
 }
 
 TEST(MipPyramid, OddOriginKeepsBlocksAligned) {
-  const ImageRgba img = ramp({3, 3, 20, 20});
+  const io::Plate img = ramp({3, 3, 20, 20});
   const MipPyramid mip(img);
   // Level-1 texel over columns 2-3, rows 2-3: only (3, 3) has data, so the mean alpha is 1/4.
   const Rgba c = mip.filtered(3.0, 3.0, 2.0);

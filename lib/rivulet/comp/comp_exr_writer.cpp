@@ -20,24 +20,24 @@ namespace rivulet::comp {
 
 namespace {
 
-Imath::Box2i box(const PixelWindow& w) {
-  return Imath::Box2i({w.x0, w.y0}, {w.x1, w.y1});
+Imath::Box2i box(const io::PixelBox& w) {
+  return Imath::Box2i({w.min_x, w.min_y}, {w.max_x, w.max_y});
 }
 
 // OpenEXR writes a channel only from a slice of its own type: half channels are converted here
 // (in parallel) into `halves`, which must outlive the write.
 void add_rgba(Imf::Header& header, Imf::FrameBuffer& fb, const std::string& prefix,
-              const ImageRgba& image, bool alpha, bool as_half,
+              const io::Plate& image, bool alpha, bool as_half,
               std::vector<std::vector<Imath::half>>& halves) {
   static const char* kNames[4] = {"R", "G", "B", "A"};
-  const Imath::Box2i dw = box(image.data);
+  const Imath::Box2i dw = box(image.data_window);
   const int channels = alpha ? 4 : 3;
   if (!as_half) {
     for (int c = 0; c < channels; ++c) {
       const std::string name = prefix + kNames[c];
       header.channels().insert(name, Imf::Channel(Imf::FLOAT));
       fb.insert(name, Imf::Slice::Make(Imf::FLOAT, image.rgba.data() + c, dw, 4 * sizeof(float),
-                                       4 * sizeof(float) * image.data.width()));
+                                       4 * sizeof(float) * box_width(image.data_window)));
     }
     return;
   }
@@ -55,8 +55,9 @@ void add_rgba(Imf::Header& header, Imf::FrameBuffer& fb, const std::string& pref
   for (int c = 0; c < channels; ++c) {
     const std::string name = prefix + kNames[c];
     header.channels().insert(name, Imf::Channel(Imf::HALF));
-    fb.insert(name, Imf::Slice::Make(Imf::HALF, h.data() + c, dw, channels * sizeof(Imath::half),
-                                     channels * sizeof(Imath::half) * image.data.width()));
+    fb.insert(name,
+              Imf::Slice::Make(Imf::HALF, h.data() + c, dw, channels * sizeof(Imath::half),
+                               channels * sizeof(Imath::half) * box_width(image.data_window)));
   }
 }
 
@@ -64,9 +65,9 @@ void add_rgba(Imf::Header& header, Imf::FrameBuffer& fb, const std::string& pref
 
 void write_comp_exr(const std::string& path, const CompResult& result, const LayerSet& layers,
                     Imf::Header header, const CompExrOptions& options) {
-  const ImageRgba& beauty = result.beauty;
-  header.displayWindow() = box(beauty.display);
-  header.dataWindow() = box(beauty.data);
+  const io::Plate& beauty = result.beauty;
+  header.displayWindow() = box(beauty.display_window);
+  header.dataWindow() = box(beauty.data_window);
   header.compression() = options.compression;
   Imf::FrameBuffer fb;
   std::vector<std::vector<Imath::half>> halves;
@@ -75,12 +76,12 @@ void write_comp_exr(const std::string& path, const CompResult& result, const Lay
   if (layers.drops) add_rgba(header, fb, "drops.", result.drops, true, options.half, halves);
   if (layers.trails) add_rgba(header, fb, "trails.", result.trails, true, options.half, halves);
   if (layers.stmap) {
-    const Imath::Box2i dw = box(beauty.data);
+    const Imath::Box2i dw = box(beauty.data_window);
     for (int c = 0; c < 2; ++c) {
       const std::string name = c == 0 ? "stmap.R" : "stmap.G";
       header.channels().insert(name, Imf::Channel(Imf::FLOAT));
       fb.insert(name, Imf::Slice::Make(Imf::FLOAT, result.stmap.data() + c, dw, 2 * sizeof(float),
-                                       2 * sizeof(float) * beauty.data.width()));
+                                       2 * sizeof(float) * box_width(beauty.data_window)));
     }
   }
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -89,7 +90,7 @@ void write_comp_exr(const std::string& path, const CompResult& result, const Lay
   try {
     Imf::OutputFile out(file.temp_path().c_str(), header);
     out.setFrameBuffer(fb);
-    out.writePixels(beauty.data.height());
+    out.writePixels(box_height(beauty.data_window));
   } catch (const std::exception& e) {
     throw IoError(fmt::format("writing '{}': {}", path, e.what()));
   }

@@ -49,8 +49,8 @@ inline float finite_or_zero(float v) {
   return std::isfinite(v) ? v : 0.0f;
 }
 
-std::array<float, 4> plate_mean(const ImageRgba& plate) {
-  const int h = plate.data.height(), w = plate.data.width();
+std::array<float, 4> plate_mean(const io::Plate& plate) {
+  const int h = box_height(plate.data_window), w = box_width(plate.data_window);
   std::vector<std::array<double, 4>> rows(static_cast<std::size_t>(std::max(0, h)));
   tbb::parallel_for(0, h, [&](int j) {
     std::array<double, 4> s{0, 0, 0, 0};
@@ -69,8 +69,8 @@ std::array<float, 4> plate_mean(const ImageRgba& plate) {
 
 }  // namespace
 
-PixelWindow wet_window(const WaterField& water, const PaneGeometry& geometry,
-                       const PixelWindow& display, double margin_px) {
+io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
+                        const io::PixelBox& display, double margin_px) {
   const TexelBox box = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, water.height()), TexelBox{},
       [&](const tbb::blocked_range<int>& r, TexelBox b) {
@@ -94,61 +94,62 @@ PixelWindow wet_window(const WaterField& water, const PaneGeometry& geometry,
   const Vec2 tl = geometry.pane_to_pixel(box.i0 * tw, water.pane_height_m() - box.j0 * th);
   const Vec2 br =
       geometry.pane_to_pixel((box.i1 + 1) * tw, water.pane_height_m() - (box.j1 + 1) * th);
-  PixelWindow w{static_cast<int>(std::floor(std::min(tl.x, br.x) - margin_px)) + display.x0,
-                static_cast<int>(std::floor(std::min(tl.y, br.y) - margin_px)) + display.y0,
-                static_cast<int>(std::ceil(std::max(tl.x, br.x) + margin_px)) + display.x0,
-                static_cast<int>(std::ceil(std::max(tl.y, br.y) + margin_px)) + display.y0};
-  return w.intersected(display);
+  io::PixelBox w{static_cast<int>(std::floor(std::min(tl.x, br.x) - margin_px)) + display.min_x,
+                 static_cast<int>(std::floor(std::min(tl.y, br.y) - margin_px)) + display.min_y,
+                 static_cast<int>(std::ceil(std::max(tl.x, br.x) + margin_px)) + display.min_x,
+                 static_cast<int>(std::ceil(std::max(tl.y, br.y) + margin_px)) + display.min_y};
+  return intersected(w, display);
 }
 
-CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
+CompResult composite_frame(const io::Plate& plate, const WaterField& water,
                            const PaneGeometry& geometry, const DropOptics& optics,
                            const LookSettings& look, const LayerSet& layers) {
   CompResult result;
-  const PixelWindow& disp = plate.display;
+  const io::PixelBox& disp = plate.display_window;
   double coc = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
   if (coc < 1.0) coc = 0.0;
   result.coc_px = coc;
   const double margin = glass_shift_px(geometry) + 2.0 + coc;
-  const PixelWindow wet = wet_window(water, geometry, disp, margin);
+  const io::PixelBox wet = wet_window(water, geometry, disp, margin);
   const bool fog = look.fog > 0;
-  PixelWindow out_win = plate.data.united(wet);
-  if (fog) out_win = out_win.united(disp);
-  const PixelWindow shade_win = fog ? disp : wet;  // pixels that take the general path
-  result.beauty = ImageRgba(disp, out_win);
+  io::PixelBox out_win = united(plate.data_window, wet);
+  if (fog) out_win = united(out_win, disp);
+  const io::PixelBox shade_win = fog ? disp : wet;  // pixels that take the general path
+  result.beauty = blank_image(disp, out_win);
   const bool defocus = coc > 0 && !wet.empty();
-  ImageRgba drops_buf;
-  if (layers.drops || defocus) drops_buf = ImageRgba(disp, out_win);
-  if (layers.trails) result.trails = ImageRgba(disp, out_win);
+  io::Plate drops_buf;
+  if (layers.drops || defocus) drops_buf = blank_image(disp, out_win);
+  if (layers.trails) result.trails = blank_image(disp, out_win);
   if (layers.stmap)
-    result.stmap.assign(static_cast<std::size_t>(out_win.width()) * out_win.height() * 2, 0.0f);
+    result.stmap.assign(static_cast<std::size_t>(box_width(out_win)) * box_height(out_win) * 2,
+                        0.0f);
 
   std::unique_ptr<MipPyramid> mip;
   std::array<float, 4> mean{0, 0, 0, 0};
   if (!shade_win.empty()) mip = std::make_unique<MipPyramid>(plate);
   if (fog) mean = plate_mean(plate);
-  const double fog_blur_px = disp.width() / 48.0;
+  const double fog_blur_px = box_width(disp) / 48.0;
   const float env[3] = {look.environment_rgb[0], look.environment_rgb[1], look.environment_rgb[2]};
-  const double inv_w = 1.0 / disp.width(), inv_h = 1.0 / disp.height();
+  const double inv_w = 1.0 / box_width(disp), inv_h = 1.0 / box_height(disp);
   std::atomic<long> wet_pixels{0};
 
-  const int bands = (out_win.height() + kBandRows - 1) / kBandRows;
+  const int bands = (box_height(out_win) + kBandRows - 1) / kBandRows;
   tbb::parallel_for(0, bands, [&](int band) {
-    const int y0 = out_win.y0 + band * kBandRows;
-    const int y1 = std::min(out_win.y1, y0 + kBandRows - 1);
+    const int y0 = out_win.min_y + band * kBandRows;
+    const int y1 = std::min(out_win.max_y, y0 + kBandRows - 1);
     // Trace rows y0-1 .. y1+1 over the wet columns (+1 each side) for footprints.
-    const int tx0 = wet.x0 - 1, tx1 = wet.x1 + 1, ty0 = y0 - 1, ty1 = y1 + 1;
+    const int tx0 = wet.min_x - 1, tx1 = wet.max_x + 1, ty0 = y0 - 1, ty1 = y1 + 1;
     const int tw = wet.empty() ? 0 : tx1 - tx0 + 1;
     std::vector<DropSample> traced;
-    if (!wet.empty() && !(y1 < wet.y0 - 1 || y0 > wet.y1 + 1)) {
+    if (!wet.empty() && !(y1 < wet.min_y - 1 || y0 > wet.max_y + 1)) {
       traced.resize(static_cast<std::size_t>(tw) * (ty1 - ty0 + 1));
       for (int y = ty0; y <= ty1; ++y) {
         for (int x = tx0; x <= tx1; ++x) {
           DropSample& s = traced[static_cast<std::size_t>(y - ty0) * tw + (x - tx0)];
-          if (wet.contains(x, y)) {
-            s = optics.trace(x - disp.x0 + 0.5, y - disp.y0 + 0.5);
+          if (contains(wet, x, y)) {
+            s = optics.trace(x - disp.min_x + 0.5, y - disp.min_y + 0.5);
           } else {
-            s.sample_px = Vec2(x - disp.x0 + 0.5, y - disp.y0 + 0.5);
+            s.sample_px = Vec2(x - disp.min_x + 0.5, y - disp.min_y + 0.5);
           }
         }
       }
@@ -159,24 +160,25 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
     long band_wet = 0;
     static const float kZero[4] = {0, 0, 0, 0};
     for (int y = y0; y <= y1; ++y) {
-      for (int x = out_win.x0; x <= out_win.x1; ++x) {
-        const float* base = plate.data.contains(x, y) ? plate.at(x, y) : kZero;
-        float* out = result.beauty.at(x, y);
-        const double px = x - disp.x0 + 0.5, py = y - disp.y0 + 0.5;
-        float* st = layers.stmap ? result.stmap.data() +
-                                       (static_cast<std::size_t>(y - out_win.y0) * out_win.width() +
-                                        (x - out_win.x0)) *
-                                           2
-                                 : nullptr;
+      for (int x = out_win.min_x; x <= out_win.max_x; ++x) {
+        const float* base = contains(plate.data_window, x, y) ? plate.pixel(x, y) : kZero;
+        float* out = result.beauty.pixel(x, y);
+        const double px = x - disp.min_x + 0.5, py = y - disp.min_y + 0.5;
+        float* st = layers.stmap
+                        ? result.stmap.data() +
+                              (static_cast<std::size_t>(y - out_win.min_y) * box_width(out_win) +
+                               (x - out_win.min_x)) *
+                                  2
+                        : nullptr;
         if (st) {
           st[0] = static_cast<float>(px * inv_w);
           st[1] = static_cast<float>(1.0 - py * inv_h);
         }
-        if (!shade_win.contains(x, y)) {
+        if (!contains(shade_win, x, y)) {
           std::copy(base, base + 4, out);
           continue;
         }
-        const bool traced_here = wet.contains(x, y) && !traced.empty();
+        const bool traced_here = contains(wet, x, y) && !traced.empty();
         DropSample none;
         none.sample_px = Vec2(px, py);
         const DropSample& s = traced_here ? trace_at(x, y) : none;
@@ -188,7 +190,7 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
           const Vec2 pane = geometry.pixel_to_pane(px, py);
           const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
           film_px += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
-          bg = mip->filtered(film_px.x + disp.x0, film_px.y + disp.y0,
+          bg = mip->filtered(film_px.x + disp.min_x, film_px.y + disp.min_y,
                              1.0 + look.film_blur_px * w.wetness);
         }
         if (fog) {
@@ -209,7 +211,7 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
         const float a = w.coverage;
         if (!(a > 0)) {
           std::copy(bg.begin(), bg.end(), out);
-          if (defocus) std::fill(drops_buf.at(x, y), drops_buf.at(x, y) + 4, 0.0f);
+          if (defocus) std::fill(drops_buf.pixel(x, y), drops_buf.pixel(x, y) + 4, 0.0f);
           continue;
         }
         ++band_wet;
@@ -224,9 +226,9 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
           }
         }
         fp = std::min(fp, kMaxFootprintPx);
-        const Rgba seen = s.transmittance > 0
-                              ? mip->filtered(s.sample_px.x + disp.x0, s.sample_px.y + disp.y0, fp)
-                              : Rgba{0, 0, 0, base[3]};
+        const Rgba seen = s.transmittance > 0 ? mip->filtered(s.sample_px.x + disp.min_x,
+                                                              s.sample_px.y + disp.min_y, fp)
+                                              : Rgba{0, 0, 0, base[3]};
         float c[4];
         for (int k = 0; k < 3; ++k) {
           float tint = 1.0f;
@@ -244,7 +246,7 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
           st[1] = dark ? -1.0f : static_cast<float>(1.0 - s.sample_px.y * inv_h);
         }
         if (defocus) {
-          float* d = drops_buf.at(x, y);
+          float* d = drops_buf.pixel(x, y);
           for (int k = 0; k < 3; ++k) d[k] = a * c[k];
           d[3] = a;
           // Keep the drop's own alpha for the beauty: stored with the background below.
@@ -253,13 +255,13 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
         } else {
           for (int k = 0; k < 4; ++k) out[k] = a * c[k] + (1 - a) * bg[k];
           if (layers.drops) {
-            float* d = drops_buf.at(x, y);
+            float* d = drops_buf.pixel(x, y);
             for (int k = 0; k < 3; ++k) d[k] = a * c[k];
             d[3] = a;
           }
         }
         if (layers.trails) {
-          float* t = result.trails.at(x, y);
+          float* t = result.trails.pixel(x, y);
           const float ta = a * w.trail;
           for (int k = 0; k < 3; ++k) t[k] = ta * c[k];
           t[3] = ta;
@@ -273,10 +275,10 @@ CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
   if (defocus) {
     defocus_blur(drops_buf, coc);
     if (layers.trails) defocus_blur(result.trails, coc);
-    tbb::parallel_for(out_win.y0, out_win.y1 + 1, [&](int y) {
-      for (int x = out_win.x0; x <= out_win.x1; ++x) {
-        const float* d = drops_buf.at(x, y);
-        float* out = result.beauty.at(x, y);
+    tbb::parallel_for(out_win.min_y, out_win.max_y + 1, [&](int y) {
+      for (int x = out_win.min_x; x <= out_win.max_x; ++x) {
+        const float* d = drops_buf.pixel(x, y);
+        float* out = result.beauty.pixel(x, y);
         for (int k = 0; k < 3; ++k) out[k] = d[k] + (1 - d[3]) * out[k];
       }
     });

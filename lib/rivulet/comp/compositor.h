@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "rivulet/comp/drop_optics.h"
-#include "rivulet/comp/image_rgba.h"
 #include "rivulet/comp/pane_geometry.h"
+#include "rivulet/comp/pixel_boxes.h"
 #include "rivulet/comp/water_field.h"
 
 namespace rivulet::comp {
@@ -38,23 +38,23 @@ struct LayerSet {
 };
 
 struct CompResult {
-  ImageRgba beauty;          ///< premultiplied RGBA over `beauty.data`
-  ImageRgba drops;           ///< when requested: drops only, premultiplied (A = coverage)
-  ImageRgba trails;          ///< when requested: trails only, premultiplied
-  std::vector<float> stmap;  ///< when requested: s, t per pixel of beauty.data
+  io::Plate beauty;          ///< premultiplied RGBA over `beauty.data_window`
+  io::Plate drops;           ///< when requested: drops only, premultiplied (A = coverage)
+  io::Plate trails;          ///< when requested: trails only, premultiplied
+  std::vector<float> stmap;  ///< when requested: s, t per pixel of beauty.data_window
   double coc_px = 0;         ///< defocus applied to the drops
   long wet_pixels = 0;       ///< pixels with water coverage
 };
 
 /// The pixels (absolute coordinates) the water or film can change, for a plate whose display
 /// window is `display`: empty for a dry pane.
-PixelWindow wet_window(const WaterField& water, const PaneGeometry& geometry,
-                       const PixelWindow& display, double margin_px);
+io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
+                        const io::PixelBox& display, double margin_px);
 
 /// Composites one frame. `plate` is premultiplied, in the working space. The output data window
 /// holds the plate's data window and every pixel the water touches (all of the display window
 /// with fog).
-CompResult composite_frame(const ImageRgba& plate, const WaterField& water,
+CompResult composite_frame(const io::Plate& plate, const WaterField& water,
                            const PaneGeometry& geometry, const DropOptics& optics,
                            const LookSettings& look, const LayerSet& layers);
 

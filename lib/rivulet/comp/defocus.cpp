@@ -37,11 +37,11 @@ void box_pass(float* data, int n, std::size_t stride, int r, std::vector<double>
 
 }  // namespace
 
-void defocus_blur(ImageRgba& image, double diameter_px) {
-  if (!(diameter_px >= 1.0) || image.data.empty()) return;
+void defocus_blur(io::Plate& image, double diameter_px) {
+  if (!(diameter_px >= 1.0) || image.data_window.empty()) return;
   // Two boxes of width w make a tent of base 2w - 1; match it to the circle's diameter.
   const int r = std::max(1, static_cast<int>(std::lround(diameter_px / 4.0)));
-  const int w = image.data.width(), h = image.data.height();
+  const int w = box_width(image.data_window), h = box_height(image.data_window);
   for (int pass = 0; pass < 2; ++pass) {
     tbb::parallel_for(0, h, [&](int y) {
       std::vector<double> scratch;

@@ -5,12 +5,12 @@
 /// disc of that diameter), on premultiplied RGBA so edges fade correctly.
 #pragma once
 
-#include "rivulet/comp/image_rgba.h"
+#include "rivulet/comp/pixel_boxes.h"
 
 namespace rivulet::comp {
 
 /// Blurs `image` in place over its data window with a kernel of about `diameter_px` (no-op
 /// below 1 pixel). Pixels beyond the data window count as transparent black.
-void defocus_blur(ImageRgba& image, double diameter_px);
+void defocus_blur(io::Plate& image, double diameter_px);
 
 }  // namespace rivulet::comp

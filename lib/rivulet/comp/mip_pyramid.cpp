@@ -35,13 +35,13 @@ inline Rgba bilerp(const float* rgba, int width, int height, double fx, double f
 
 }  // namespace
 
-MipPyramid::MipPyramid(const ImageRgba& image, int max_levels) : base_(image) {
+MipPyramid::MipPyramid(const io::Plate& image, int max_levels) : base_(image) {
   const float* src = image.rgba.data();
-  int sw = image.data.width(), sh = image.data.height();
-  if (image.data.empty()) return;
+  int sw = box_width(image.data_window), sh = box_height(image.data_window);
+  if (image.data_window.empty()) return;
   // Level l covers level-0 pixels from the data origin rounded down to a multiple of 2^l, so that
   // a level-l texel holds the 2^l x 2^l block of level-0 pixels it lies over.
-  int ox = image.data.x0, oy = image.data.y0;
+  int ox = image.data_window.min_x, oy = image.data_window.min_y;
   for (int l = 1; l <= max_levels && (sw > 1 || sh > 1); ++l) {
     const int prev_ox = ox, prev_oy = oy;
     const int nx0 = static_cast<int>(std::floor(prev_ox / 2.0));
@@ -49,8 +49,8 @@ MipPyramid::MipPyramid(const ImageRgba& image, int max_levels) : base_(image) {
     const int nx1 = static_cast<int>(std::floor((prev_ox + sw - 1) / 2.0));
     const int ny1 = static_cast<int>(std::floor((prev_oy + sh - 1) / 2.0));
     Level level;
-    level.x0 = nx0;
-    level.y0 = ny0;
+    level.min_x = nx0;
+    level.min_y = ny0;
     level.width = nx1 - nx0 + 1;
     level.height = ny1 - ny0 + 1;
     level.rgba.assign(static_cast<std::size_t>(level.width) * level.height * 4, 0.0f);
@@ -71,19 +71,20 @@ MipPyramid::MipPyramid(const ImageRgba& image, int max_levels) : base_(image) {
     src = made.rgba.data();
     sw = made.width;
     sh = made.height;
-    ox = made.x0;
-    oy = made.y0;
+    ox = made.min_x;
+    oy = made.min_y;
   }
 }
 
 Rgba MipPyramid::sample_level(int level, double u, double v) const {
   if (level == 0) {
-    return bilerp(base_.rgba.data(), base_.data.width(), base_.data.height(),
-                  u - 0.5 - base_.data.x0, v - 0.5 - base_.data.y0);
+    return bilerp(base_.rgba.data(), box_width(base_.data_window), box_height(base_.data_window),
+                  u - 0.5 - base_.data_window.min_x, v - 0.5 - base_.data_window.min_y);
   }
   const Level& l = levels_[static_cast<std::size_t>(level - 1)];
   const double scale = std::ldexp(1.0, -level);
-  return bilerp(l.rgba.data(), l.width, l.height, u * scale - 0.5 - l.x0, v * scale - 0.5 - l.y0);
+  return bilerp(l.rgba.data(), l.width, l.height, u * scale - 0.5 - l.min_x,
+                v * scale - 0.5 - l.min_y);
 }
 
 Rgba MipPyramid::filtered(double u, double v, double width_px) const {

@@ -9,7 +9,7 @@
 #include <array>
 #include <vector>
 
-#include "rivulet/comp/image_rgba.h"
+#include "rivulet/comp/pixel_boxes.h"
 
 namespace rivulet::comp {
 
@@ -19,7 +19,7 @@ class MipPyramid {
  public:
   /// Level 0 is `image` itself (held by reference: it must outlive the pyramid); up to
   /// `max_levels` further levels, each half the size of the one before (2x2 box).
-  MipPyramid(const ImageRgba& image, int max_levels = 8);
+  MipPyramid(const io::Plate& image, int max_levels = 8);
 
   int levels() const { return 1 + static_cast<int>(levels_.size()); }
   /// Bilinear sample of level 0.
@@ -29,12 +29,12 @@ class MipPyramid {
 
  private:
   struct Level {
-    int x0 = 0, y0 = 0, width = 0, height = 0;  ///< level-0 data origin / scale, size
+    int min_x = 0, min_y = 0, width = 0, height = 0;  ///< origin in level pixels, size
     std::vector<float> rgba;
   };
   Rgba sample_level(int level, double u, double v) const;
 
-  const ImageRgba& base_;
+  const io::Plate& base_;
   std::vector<Level> levels_;
 };
 
