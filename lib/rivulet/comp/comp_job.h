@@ -1,0 +1,76 @@
+/// @file comp_job.h
+/// @brief `rivulet comp` as a library call (DESIGN.md "Compositing"): a plate sequence, its AOVs
+/// (and VDBs for raytrace), a frame list, and what to make; checks everything it can before the
+/// first frame (frame ranges, missing frames, output paths), then renders each frame on its own
+/// (trails read the AOVs of the N frames up to it), so a farm may split the frames any way.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rivulet/comp/compositor.h"
+#include "rivulet/comp/drop_optics.h"
+#include "rivulet/comp/pane_geometry.h"
+#include "rivulet/comp/premultiplied_color.h"
+#include "rivulet/comp/trails.h"
+
+namespace rivulet::comp {
+
+struct CompJob {
+  std::string plate;             ///< pattern (plate.####.exr) or one file (a still)
+  std::string plate_colorspace;  ///< required
+  std::string plate_layer, plate_view;
+  std::string aov;  ///< pattern
+  std::string vdb;  ///< pattern; needed by raytrace
+  std::string out;  ///< pattern
+  std::optional<std::string> ocio;
+  ColorTarget out_color;  ///< empty colorspace and display: the working space
+  std::string frames;     ///< oiiotool frame list; empty: the AOVs' frames on disk
+  CompMode mode = CompMode::refract;
+  std::optional<double> focal_mm, filmback_mm, fstop, focus_m;
+  FitMode fit = FitMode::none;
+  std::string corner_pin;
+  std::optional<std::string> drops_side;     ///< must match the AOV header when given
+  std::optional<double> glass_thickness_mm;  ///< must match the AOV header when given
+  double plate_distance_m = 10.0;
+  std::string plate_depth;  ///< channel of the plate with depth (metres)
+  TrailOptions trails{12, 0.07};
+  LookSettings look;
+  OpticsSettings optics;
+  int max_bounces = 8;
+  LayerSet layers;
+  bool out_half = true;
+  bool no_clobber = false;
+  std::string command_line;
+};
+
+struct CompFrameReport {
+  int frame = 0;
+  std::string output;
+  long wet_pixels = 0;
+  double coc_px = 0;
+  std::size_t triangles = 0;
+  int trail_frames = 0;
+};
+
+/// Everything checked and resolved before the first frame.
+struct CompPlan {
+  std::vector<int> frames;
+  std::vector<int> aov_frames;    ///< on disk
+  std::vector<int> plate_frames;  ///< on disk (empty for a still)
+};
+
+/// Checks the job (names, frame ranges, missing frames, outputs) without rendering. Throws the
+/// error a user would see.
+CompPlan plan_comp_job(const CompJob& job);
+
+/// Renders every frame of the job; `on_frame` is called after each frame is written.
+std::vector<CompFrameReport> run_comp_job(
+    const CompJob& job, const std::function<void(const CompFrameReport&)>& on_frame = {});
+
+/// "1-8", "1-4,6-8", "none": a sorted frame list, compressed for messages.
+std::string describe_frames(const std::vector<int>& frames);
+
+}  // namespace rivulet::comp
