@@ -117,6 +117,10 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->required();
   cmd->add_option("--plate-layer", job.plate_layer, "Layer of the plate to read (default RGBA)");
   cmd->add_option("--plate-view", job.plate_view, "View of a stereo plate (e.g. left)");
+  cmd->add_option("--missing-frames", job.missing_frames,
+                  "A missing plate frame: error | black | hold (the nearest earlier frame)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"error", "black", "hold"}));
   cmd->add_option("--plate-depth", job.plate_depth,
                   "Plate channel with the scene depth in metres (e.g. Z)");
   cmd->add_option("--plate-distance-m", job.plate_distance_m,

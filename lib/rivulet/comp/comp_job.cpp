@@ -27,6 +27,7 @@
 #include "rivulet/core/version.h"
 #include "rivulet/io/aov_reader.h"
 #include "rivulet/io/plate_reader.h"
+#include "rivulet/io/plate_sequence.h"
 
 namespace rivulet::comp {
 
@@ -207,9 +208,11 @@ CompPlan plan_comp_job(const CompJob& job) {
   if (!plate.has_token() && !fs::exists(job.plate)) {
     throw IoError(fmt::format("plate '{}' does not exist", job.plate));
   }
+  const bool plate_gaps_ok =
+      io::parse_missing_frames(job.missing_frames) != io::MissingFrames::error;
   std::vector<int> bad_plate, bad_aov;
   for (int f : plan.frames) {
-    if (plate.has_token() && !has(plan.plate_frames, f)) bad_plate.push_back(f);
+    if (plate.has_token() && !plate_gaps_ok && !has(plan.plate_frames, f)) bad_plate.push_back(f);
     if (!has(plan.aov_frames, f)) bad_aov.push_back(f);
   }
   if (!bad_plate.empty() || !bad_aov.empty()) {
@@ -259,6 +262,10 @@ CompPlan plan_comp_job(const CompJob& job) {
       throw IoError(fmt::format("output '{}' exists and --no-clobber is given", o));
     }
   }
+  // The output folder is made, as farm jobs expect of a renderer.
+  const fs::path out_dir = fs::path(out.expand(plan.frames.front())).parent_path();
+  std::error_code ec;
+  if (!out_dir.empty()) fs::create_directories(out_dir, ec);
   core::check_writable(out.expand(plan.frames.front()));
   return plan;
 }
@@ -276,7 +283,11 @@ std::vector<CompFrameReport> run_comp_job(
   } else {
     colors.require_colorspace(target.colorspace);
   }
-  const auto plate_pat = core::FramePattern::parse(job.plate);
+  io::PlateSequenceOptions plate_options;
+  plate_options.read.selection.layer = job.plate_layer;
+  plate_options.read.selection.view = job.plate_view;
+  plate_options.missing = io::parse_missing_frames(job.missing_frames);
+  const io::PlateSequence plates(job.plate, describe_frames(plan.frames), plate_options);
   const auto aov_pat = core::FramePattern::parse(job.aov);
   const auto out_pat = core::FramePattern::parse(job.out);
   const std::vector<field::AovChannel> shade_channels = {
@@ -288,11 +299,8 @@ std::vector<CompFrameReport> run_comp_job(
     report.frame = frame;
     report.output = out_pat.expand(frame);
     with_context(fmt::format("frame {}", frame), [&] {
-      io::PlateReadOptions read_options;
-      read_options.selection.layer = job.plate_layer;
-      read_options.selection.view = job.plate_view;
-      const std::string plate_path = plate_pat.expand(frame);
-      io::Plate plate = io::read_plate(plate_path, read_options);
+      const std::string plate_path = plates.path_of(frame);
+      io::Plate plate = plates.read(frame);
       const bool premultiplied = plate.has_alpha && plate.premultiplied;
       convert_premultiplied(plate, premultiplied, colors, job.plate_colorspace,
                             ColorTarget{working, "", ""});

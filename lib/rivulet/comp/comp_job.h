@@ -22,9 +22,10 @@ struct CompJob {
   std::string plate;             ///< pattern (plate.####.exr) or one file (a still)
   std::string plate_colorspace;  ///< required
   std::string plate_layer, plate_view;
-  std::string aov;  ///< pattern
-  std::string vdb;  ///< pattern; needed by raytrace
-  std::string out;  ///< pattern
+  std::string missing_frames = "error";  ///< plate frames: error | black | hold
+  std::string aov;                       ///< pattern
+  std::string vdb;                       ///< pattern; needed by raytrace
+  std::string out;                       ///< pattern
   std::optional<std::string> ocio;
   ColorTarget out_color;  ///< empty colorspace and display: the working space
   std::string frames;     ///< oiiotool frame list; empty: the AOVs' frames on disk
