@@ -185,21 +185,29 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   p.retire.lifetime_s = c.number("retire.lifetime_s");
   p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
 
-  const std::vector<core::ResolvedConfig> items = c.list("drops");
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const core::ResolvedConfig& item = items[k];
-    ScriptedDrop d;
-    for (const char* key : {"x_m", "y_m", "volume_ul"}) {
-      if (source && !source->root()["drops"][k][key]) {
-        fail(source, fmt::format("drops[{}]", k), fmt::format("drops[{}].{} is required", k, key));
+  // The drops straight from the resolved tree: a scripted scene may hold 100k of them.
+  const YAML::Node tree = c.tree();
+  const YAML::Node items = tree["drops"];
+  const YAML::Node root = source ? source->root() : YAML::Node();
+  const YAML::Node given = root.IsMap() ? root["drops"] : YAML::Node();
+  const bool check = given && given.IsSequence();
+  auto given_it = check ? given.begin() : YAML::const_iterator();
+  std::size_t k = 0;
+  for (auto it = items ? items.begin() : YAML::const_iterator(); items && it != items.end();
+       ++it, ++k) {
+    if (check) {
+      for (const char* key : {"x_m", "y_m", "volume_ul"}) {
+        if (!(*given_it)[key]) {
+          fail(source, fmt::format("drops[{}]", k),
+               fmt::format("drops[{}].{} is required", k, key));
+        }
       }
+      ++given_it;
     }
-    d.x_m = item.number("x_m");
-    d.y_m = item.number("y_m");
-    d.volume_m3 = item.number("volume_ul") * 1e-9;
-    d.vx_m_s = item.number("vx_m_s");
-    d.vy_m_s = item.number("vy_m_s");
-    p.drops.push_back(d);
+    const YAML::Node item = *it;
+    auto number = [&](const char* key) { return item[key].as<double>(); };
+    p.drops.push_back({number("x_m"), number("y_m"), number("volume_ul") * 1e-9, number("vx_m_s"),
+                       number("vy_m_s")});
   }
   return p;
 }
