@@ -132,9 +132,9 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
       dv = std::min(d.volume_m3, kPi * a * evap_drive_ * p.evap_shape * dt / kWaterDensity_kg_m3);
     }
     evap_[i] = dv;
+    radius_[i] = d.volume_m3 > 0 ? a * (1.0 - dv / (3.0 * d.volume_m3)) : 0.0;  // to O(dv^2)
     d.volume_m3 -= dv;
     d.age_s += dt;
-    radius_[i] = a;
     if (d.volume_m3 < params_.retire.min_volume_m3) {
       flags_[i] = kTiny;
       continue;
@@ -163,7 +163,9 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
       damping += drag * kr;
     }
     const double retention = kFurmidgeK * w * kWaterSurfaceTension_N_m * p.cos_difference;
-    if (!d.moving && starts_sliding(std::hypot(force.x, force.y), retention)) d.moving = true;
+    if (!d.moving && starts_sliding(std::sqrt(force.x * force.x + force.y * force.y), retention)) {
+      d.moving = true;
+    }
     if (d.moving) {
       const FrictionStep step = implicit_friction_step(
           {d.vx_m_s, d.vy_m_s}, force, m, contact_line_damping_kg_s(sp.friction_beta, w) + damping,
@@ -222,7 +224,7 @@ void Simulation::settle(std::size_t i) {
     d.bead_travel_m = 0;
   } else {
     const SurfaceProps& p = field_.at(d.x_m, d.y_m);
-    const double speed = std::hypot(d.vx_m_s, d.vy_m_s);
+    const double speed = std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s);
     if (speed > p.bead_speed_m_s) {
       d.bead_travel_m += speed * dt_;
       const double spacing = 2.0 * radius_[i];
@@ -231,14 +233,14 @@ void Simulation::settle(std::size_t i) {
              d.volume_m3 * frac >= params_.retire.min_volume_m3) {
         spawned_.push_back(shed_bead(d, frac, p.cap_k, state_.next_id++));
         d.bead_travel_m -= spacing;
+        radius_[i] = std::cbrt(p.cap_k * d.volume_m3);
       }
     } else {
       d.bead_travel_m = 0;
     }
   }
-  const double a = base_radius_m(d);
-  radius_[i] = a;
-  if (a > max_radius_m_) {  // Algorithm 4
+  if (flags & kMoved) radius_[i] = base_radius_m(d);
+  if (radius_[i] > max_radius_m_) {  // Algorithm 4
     const std::uint64_t id = state_.next_id++;
     core::Rng rng({params_.seed, state_.frame, 0, id, core::RngPurpose::Split});
     spawned_.push_back(
