@@ -184,6 +184,22 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   if (o.checkpoint_every < 1) {
     throw UsageError(fmt::format("--checkpoint-every {} must be at least 1", o.checkpoint_every));
   }
+  // Inputs are never overwritten: no frame's points or checkpoint may name an input.
+  for (const std::optional<core::FramePattern>* pattern : {&points, &checkpoint}) {
+    if (!*pattern) continue;
+    for (const std::string& input : {o.config, o.resume}) {
+      if (input.empty()) continue;
+      const auto in = std::filesystem::weakly_canonical(input);
+      for (const int frame : frames) {
+        if (std::filesystem::weakly_canonical((*pattern)->expand(frame)) == in) {
+          throw UsageError(
+              fmt::format("output {} of frame {} is the input {}; refusing to "
+                          "overwrite an input",
+                          (*pattern)->expand(frame), frame, input));
+        }
+      }
+    }
+  }
   if (points) core::check_writable(points->expand(frames.front()));
   if (checkpoint) core::check_writable(checkpoint->expand(frames.front()));
   if (!common.json_path.empty()) core::check_writable(common.json_path);
@@ -200,6 +216,12 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   maps.affinity = load_map_for("surface.affinity_map", o.config, params.surface.affinity_map);
   maps.emit_mask = load_map_for("rain.emit_mask", o.config, params.rain.emit_mask);
   maps.flow = load_map_for("wind.flow_map", o.config, params.wind.flow_map);
+  if (!maps.flow.empty() && maps.flow.channels < 2) {
+    throw IoError(
+        fmt::format("wind.flow_map: {}: has {} channel; a flow map needs 2 (air "
+                    "velocity x, y)",
+                    config_relative(o.config, params.wind.flow_map), maps.flow.channels));
+  }
   sim::Simulation sim(params, std::move(maps));
 
   if (!o.resume.empty()) {

@@ -38,6 +38,10 @@ SurfaceGrid make_grid(const SimParams& p) {
 
 Simulation::Simulation(SimParams params, SimMaps maps)
     : params_(std::move(params)), maps_(std::move(maps)), grid_(make_grid(params_)) {
+  if (!maps_.flow.empty() && maps_.flow.channels < 2) {
+    throw ValueError("wind.flow_map has " + std::to_string(maps_.flow.channels) +
+                     " channel; expected at least 2 (air velocity x and y)");
+  }
   field_ = SurfaceField(params_, maps_.affinity, grid_);
   field_.fill_grid_affinity(grid_);
   dt_ = 1.0 / (params_.time.fps * params_.time.substeps);
