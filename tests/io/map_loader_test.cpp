@@ -79,13 +79,15 @@ TEST_F(MapLoader, MissingNotAnImageAndTruncatedAreIoErrorsNamingTheFile) {
   }
   std::vector<unsigned char> px(256 * 256);
   for (std::size_t k = 0; k < px.size(); ++k) px[k] = static_cast<unsigned char>(k * 7919 % 251);
-  const std::string png = write<unsigned char>("big.png", OIIO::TypeDesc::UINT8, 256, 256, 1, px);
-  std::filesystem::resize_file(png, std::filesystem::file_size(png) / 2);
+  // A truncated TIFF (a truncated PNG works as well, but OIIO 2.4's PNG reader leaks its error
+  // string when libpng bails out, which the sanitizer build reports).
+  const std::string tif = write<unsigned char>("big.tif", OIIO::TypeDesc::UINT8, 256, 256, 1, px);
+  std::filesystem::resize_file(tif, std::filesystem::file_size(tif) / 2);
   try {
-    load_map(png);
+    load_map(tif);
     FAIL();
   } catch (const IoError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("map '" + png + "'"));
+    EXPECT_THAT(e.what(), HasSubstr("map '" + tif + "'"));
   }
   EXPECT_THROW(load_map(dir.string()), IoError);
 }

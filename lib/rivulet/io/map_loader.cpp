@@ -41,9 +41,13 @@ sim::Map2D load_map(const std::string& path) {
   map.height = spec.height;
   map.channels = spec.nchannels;
   map.values.resize(static_cast<std::size_t>(values));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, map.values.data())) {
+  // Some readers (TIFF) report a truncated file only through the error text, not the result.
+  const bool read =
+      in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, map.values.data());
+  if (!read || in->has_error()) {
     std::string why = in->geterror();
     if (why.empty()) why = "read failed";
+    why = why.substr(0, why.find('\n'));
     throw IoError(
         fmt::format("map '{}': cannot read pixels (damaged or truncated?): {}", path, why));
   }
