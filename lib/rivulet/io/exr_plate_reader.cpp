@@ -17,10 +17,10 @@
 #include <OpenEXR/ImfMultiView.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
-#include <OpenEXR/ImfThreading.h>
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_threads.h"
 
 namespace rivulet::io {
 
@@ -190,7 +190,7 @@ void copy_header_metadata(const Imf::Header& header, Plate& plate) {
 }
 
 void read_luminance_chroma(const std::string& path, const std::string& prefix, Plate& plate) {
-  Imf::RgbaInputFile in(path.c_str(), prefix, Imf::globalThreadCount());
+  Imf::RgbaInputFile in(path.c_str(), prefix, exr_thread_count());
   const Imath::Box2i dw = in.dataWindow();
   const std::size_t width = static_cast<std::size_t>(plate.data_window.width());
   std::vector<Imf::Rgba> pixels(width * static_cast<std::size_t>(plate.data_window.height()));
@@ -209,7 +209,7 @@ void read_luminance_chroma(const std::string& path, const std::string& prefix, P
 }  // namespace
 
 PlateContents exr_plate_contents(const std::string& path) {
-  Imf::MultiPartInputFile file(path.c_str(), Imf::globalThreadCount(), false);
+  Imf::MultiPartInputFile file(path.c_str(), exr_thread_count(), false);
   PlateContents contents;
   contents.views = file_views(file);
   contents.layers = layers_of(channels_in_view(file, default_view(file)));
@@ -218,7 +218,7 @@ PlateContents exr_plate_contents(const std::string& path) {
 
 Plate read_exr_plate(const std::string& path, const ExrFileInfo& header,
                      const PlateSelection& selection) {
-  Imf::MultiPartInputFile file(path.c_str(), Imf::globalThreadCount(), false);
+  Imf::MultiPartInputFile file(path.c_str(), exr_thread_count(), false);
   const auto views = file_views(file);
   std::string view = selection.view;
   if (view.empty()) {
