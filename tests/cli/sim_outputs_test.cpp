@@ -69,6 +69,12 @@ TEST_P(SimAovSide, SingleDropIsWhereTheConventionsPutIt) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("rivulet/dropsSide (type string): \"" + side + "\""));
   EXPECT_THAT(r.output, HasSubstr("rivulet/paneSize (type v2f): (0.1 0.1)"));
+  EXPECT_THAT(r.output, HasSubstr("rivulet/glassThickness (type float): 0.005"));  // 5 mm default
+  EXPECT_THAT(r.output, HasSubstr("rivulet/frame (type int): 2"));
+  EXPECT_THAT(r.output, HasSubstr("framesPerSecond (type rational): 24/1"));
+  EXPECT_THAT(r.output, HasSubstr("sim --config c.yaml --frames 1-2 --aov a.####.exr"));
+  EXPECT_THAT(r.output,
+              ::testing::ContainsRegex("rivulet/configHash \\(type string\\): \"[0-9a-f]{16}\""));
   EXPECT_THAT(r.output, HasSubstr("thickness.Y, 32-bit floating-point"));
   EXPECT_THAT(r.output, HasSubstr("N.X, 16-bit floating-point"));
   const std::vector<double> v = numbers(r.output);
