@@ -96,7 +96,13 @@ void run(CompCliOptions& o, const CommonOptions& common) {
                       {"wet_pixels", r.wet_pixels},
                       {"coc_px", r.coc_px},
                       {"trail_frames", r.trail_frames},
-                      {"triangles", r.triangles}});
+                      {"triangles", r.triangles},
+                      {"seconds",
+                       {{"plate", r.plate_s},
+                        {"water", r.water_s},
+                        {"optics", r.optics_s},
+                        {"shade", r.shade_s},
+                        {"write", r.write_s}}}});
   });
   progress.finish();
   write_json_summary(

@@ -40,12 +40,13 @@ inline void add_cap(WaterField& field, double cx, double cy, double a_m, double 
       const double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
       if (r2 >= a_m * a_m) continue;
       const double zs = std::sqrt(radius * radius - r2);  // sphere height above its centre
-      WaterTexel& t = field.at(i, j);
+      WaterTexel t = field.at(i, j);
       t.coverage = 1;
       t.thickness_m = static_cast<float>(zs - centre_below);
       t.nx = static_cast<float>((x - cx) / radius);
       t.ny = static_cast<float>((y - cy) / radius);
       t.nz = static_cast<float>(sign * zs / radius);
+      field.set(i, j, t);
     }
   }
 }

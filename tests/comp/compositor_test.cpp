@@ -86,13 +86,14 @@ TEST(Compositor, NoNaNOrInfFromDegenerateWater) {
   Frame f;
   for (int j = 0; j < 200; ++j) {
     for (int i = 0; i < 400; ++i) {
-      WaterTexel& t = f.water.at(i, j);
+      WaterTexel t;
       t.coverage = ((i * 7 + j * 3) % 5) / 4.0f;
       t.thickness_m = ((i + j) % 3) * 1e-3f;
       t.nx = static_cast<float>(std::sin(i * 0.7));
       t.ny = static_cast<float>(std::cos(j * 1.3));
       t.nz = (i % 11 == 0) ? 0.0f : -0.2f;
       t.wetness = (j % 4) / 3.0f;
+      f.water.set(i, j, t);
     }
   }
   f.look.fog = 0.5;
@@ -106,7 +107,7 @@ TEST(Compositor, SameBitsWhateverTheThreadCount) {
   Frame f;
   add_cap(f.water, 0.1, 0.1, 0.01, 70, field::DropsFace::Far);
   add_cap(f.water, 0.3, 0.05, 0.015, 90, field::DropsFace::Far);
-  for (int i = 0; i < 400; ++i) f.water.at(i, 150).wetness = 0.8f;
+  for (int i = 0; i < 400; ++i) f.water.wetness[f.water.index(i, 150)] = 0.8f;
   f.layers = {true, true, true};
   CompResult one, many;
   tbb::task_arena(1).execute([&] { one = f.run(); });

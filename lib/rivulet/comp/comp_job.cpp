@@ -3,6 +3,7 @@
 #include "rivulet/comp/comp_job.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -48,6 +49,13 @@ std::string describe_frames(const std::vector<int>& frames) {
 }
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point& t0) {
+  const auto t1 = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(t1 - t0).count();
+  t0 = t1;
+  return s;
+}
 
 bool has(const std::vector<int>& sorted, int f) {
   return std::binary_search(sorted.begin(), sorted.end(), f);
@@ -143,20 +151,6 @@ DepthPlane read_depth(const std::string& path, const std::string& channel, doubl
     throw IoError(fmt::format("reading depth '{}' of plate '{}': {}", channel, path, e.what()));
   }
   return d;
-}
-
-WaterPlanes planes_of(const field::AovFrame& f) {
-  using C = field::AovChannel;
-  WaterPlanes p;
-  p.width = f.width;
-  p.height = f.height;
-  p.mask = f.plane(C::Mask).data();
-  p.thickness_m = f.plane(C::Thickness).data();
-  p.nx = f.plane(C::NormalX).data();
-  p.ny = f.plane(C::NormalY).data();
-  p.nz = f.plane(C::NormalZ).data();
-  p.wetness = f.plane(C::Wetness).empty() ? nullptr : f.plane(C::Wetness).data();
-  return p;
 }
 
 void premultiply(io::Plate& plate) {
@@ -299,12 +293,14 @@ std::vector<CompFrameReport> run_comp_job(
     report.frame = frame;
     report.output = out_pat.expand(frame);
     with_context(fmt::format("frame {}", frame), [&] {
+      auto clock = std::chrono::steady_clock::now();
       const std::string plate_path = plates.path_of(frame);
       io::Plate plate = plates.read(frame);
       const bool premultiplied = plate.has_alpha && plate.premultiplied;
       convert_premultiplied(plate, premultiplied, colors, job.plate_colorspace,
                             ColorTarget{working, "", ""});
       if (plate.has_alpha && !plate.premultiplied) premultiply(plate);
+      report.plate_s = seconds_since(clock);
 
       // The water: this frame's AOVs (with wetness) and the trail history before it.
       const std::vector<int> history = trail_frames(frame, job.trails, plan.aov_frames);
@@ -315,7 +311,7 @@ std::vector<CompFrameReport> run_comp_job(
         if (h == frame) channels.push_back(field::AovChannel::Wetness);
         aovs.push_back(io::read_aov_exr(aov_pat.expand(h), channels));
       }
-      const io::AovHeader& header = aovs.back().header;
+      const io::AovHeader header = aovs.back().header;
       const std::string aov_path = aov_pat.expand(frame);
       if (job.drops_side && parse_drops_side(*job.drops_side) != header.drops_side) {
         throw ValueError(fmt::format("--drops-side {} differs from '{}' (rivulet/dropsSide = {})",
@@ -328,11 +324,12 @@ std::vector<CompFrameReport> run_comp_job(
             "--glass-thickness-mm {} differs from '{}' (rivulet/glassThickness = {} mm)",
             *job.glass_thickness_mm, aov_path, header.glass_thickness_m * 1e3));
       }
-      std::vector<WaterPlanes> planes;
-      for (const io::AovImage& a : aovs) planes.push_back(planes_of(a.frame));
-      const WaterField water =
-          blend_water(planes, job.trails, header.pane_width_m, header.pane_height_m);
+      std::vector<const field::AovFrame*> earlier;
+      for (std::size_t i = 0; i + 1 < aovs.size(); ++i) earlier.push_back(&aovs[i].frame);
+      const WaterField water = blend_water(std::move(aovs.back().frame), earlier, job.trails,
+                                           header.pane_width_m, header.pane_height_m);
       report.trail_frames = static_cast<int>(history.size());
+      report.water_s = seconds_since(clock);
 
       GlassSpec glass;
       glass.pane_width_m = header.pane_width_m;
@@ -366,11 +363,13 @@ std::vector<CompFrameReport> run_comp_job(
       } else {
         drop_optics = make_drop_optics(job.mode, context);
       }
+      report.optics_s = seconds_since(clock);
       LookSettings look = job.look;
       look.focus_m = geometry.camera().focus_m.value_or(job.plate_distance_m);
       CompResult result = composite_frame(plate, water, geometry, *drop_optics, look, job.layers);
       report.wet_pixels = result.wet_pixels;
       report.coc_px = result.coc_px;
+      report.shade_s = seconds_since(clock);
 
       convert_premultiplied(result.beauty, true, colors, working, target);
       if (job.layers.drops) convert_premultiplied(result.drops, true, colors, working, target);
@@ -392,6 +391,7 @@ std::vector<CompFrameReport> run_comp_job(
       exr.alpha = plate.has_alpha;
       exr.half = job.out_half;
       write_comp_exr(report.output, result, job.layers, out_header, exr);
+      report.write_s = seconds_since(clock);
     });
     reports.push_back(report);
     if (on_frame) on_frame(report);

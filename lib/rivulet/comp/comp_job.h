@@ -54,6 +54,9 @@ struct CompFrameReport {
   double coc_px = 0;
   std::size_t triangles = 0;
   int trail_frames = 0;
+  /// Seconds spent reading the plate, reading and blending the AOVs, building the optics (the
+  /// mesh for raytrace), shading, and converting and writing the output.
+  double plate_s = 0, water_s = 0, optics_s = 0, shade_s = 0, write_s = 0;
 };
 
 /// Everything checked and resolved before the first frame.

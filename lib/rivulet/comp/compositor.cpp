@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_reduce.h>
 
@@ -19,7 +20,7 @@ namespace rivulet::comp {
 
 namespace {
 
-constexpr int kBandRows = 16;
+constexpr int kBandRows = 32;
 constexpr double kFilmNoiseCellM = 0.01;
 constexpr double kMaxFootprintPx = 512;
 constexpr float kFogScatter = 0.5f;
@@ -76,10 +77,7 @@ io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
       [&](const tbb::blocked_range<int>& r, TexelBox b) {
         for (int j = r.begin(); j < r.end(); ++j) {
           for (int i = 0; i < water.width(); ++i) {
-            const WaterTexel& t = water.at(i, j);
-            if (t.coverage > 0 || t.wetness > 0) {
-              b.add({i, j, i, j});
-            }
+            if (water.wet(i, j)) b.add({i, j, i, j});
           }
         }
         return b;
@@ -134,13 +132,15 @@ CompResult composite_frame(const io::Plate& plate, const WaterField& water,
   std::atomic<long> wet_pixels{0};
 
   const int bands = (box_height(out_win) + kBandRows - 1) / kBandRows;
+  tbb::enumerable_thread_specific<std::vector<DropSample>> band_buffers;
   tbb::parallel_for(0, bands, [&](int band) {
     const int y0 = out_win.min_y + band * kBandRows;
     const int y1 = std::min(out_win.max_y, y0 + kBandRows - 1);
     // Trace rows y0-1 .. y1+1 over the wet columns (+1 each side) for footprints.
     const int tx0 = wet.min_x - 1, tx1 = wet.max_x + 1, ty0 = y0 - 1, ty1 = y1 + 1;
     const int tw = wet.empty() ? 0 : tx1 - tx0 + 1;
-    std::vector<DropSample> traced;
+    std::vector<DropSample>& traced = band_buffers.local();
+    traced.clear();
     if (!wet.empty() && !(y1 < wet.min_y - 1 || y0 > wet.max_y + 1)) {
       traced.resize(static_cast<std::size_t>(tw) * (ty1 - ty0 + 1));
       for (int y = ty0; y <= ty1; ++y) {

@@ -13,35 +13,54 @@ inline double fade(double t) {
   return t * t * t * (t * (t * 6 - 15) + 10);
 }
 
-// Gradient of lattice point (i, j) for channel c: a unit vector at a random angle.
-inline void gradient(std::int64_t i, std::int64_t j, std::uint64_t seed, int c, double& gx,
-                     double& gy) {
+// 256 unit gradients at even angles; a lattice point picks one with the counter-based RNG.
+struct GradientTable {
+  double x[256], y[256];
+  GradientTable() {
+    for (int i = 0; i < 256; ++i) {
+      x[i] = std::cos(i * 2 * M_PI / 256);
+      y[i] = std::sin(i * 2 * M_PI / 256);
+    }
+  }
+};
+
+// The gradients of lattice point (i, j) for both channels, from one draw.
+inline void gradients(std::int64_t i, std::int64_t j, std::uint64_t seed, double g[4]) {
+  static const GradientTable table;
   core::RngKey key;
   key.seed = seed;
   key.frame = i;
-  key.substep = static_cast<std::uint32_t>(c);
   key.id = static_cast<std::uint64_t>(j);
   key.purpose = core::RngPurpose::Noise;
-  const double angle = static_cast<double>(core::random_u64(key) >> 11) * 0x1.0p-53 * 2 * M_PI;
-  gx = std::cos(angle);
-  gy = std::sin(angle);
+  const std::uint64_t r = core::random_u64(key);
+  const std::size_t a = static_cast<std::size_t>(r >> 56),
+                    b = static_cast<std::size_t>((r >> 48) & 255);
+  g[0] = table.x[a];
+  g[1] = table.y[a];
+  g[2] = table.x[b];
+  g[3] = table.y[b];
 }
 
-double noise(double x, double y, std::uint64_t seed, int c) {
+// Both channels of gradient noise at (x, y).
+Imath::V2d noise2(double x, double y, std::uint64_t seed) {
   const double fx = std::floor(x), fy = std::floor(y);
   const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
   const double u = x - fx, v = y - fy;
-  double corner[4];
+  double c0[4], c1[4];
   for (int k = 0; k < 4; ++k) {
     const int di = k & 1, dj = k >> 1;
-    double gx, gy;
-    gradient(i + di, j + dj, seed, c, gx, gy);
-    corner[k] = gx * (u - di) + gy * (v - dj);
+    double g[4];
+    gradients(i + di, j + dj, seed, g);
+    c0[k] = g[0] * (u - di) + g[1] * (v - dj);
+    c1[k] = g[2] * (u - di) + g[3] * (v - dj);
   }
   const double a = fade(u), b = fade(v);
-  const double top = corner[0] + (corner[1] - corner[0]) * a;
-  const double bottom = corner[2] + (corner[3] - corner[2]) * a;
-  return (top + (bottom - top) * b) * 1.41421356;
+  auto mix = [&](const double* c) {
+    const double top = c[0] + (c[1] - c[0]) * a;
+    const double bottom = c[2] + (c[3] - c[2]) * a;
+    return (top + (bottom - top) * b) * 1.41421356;
+  };
+  return {mix(c0), mix(c1)};
 }
 
 }  // namespace
@@ -49,8 +68,9 @@ double noise(double x, double y, std::uint64_t seed, int c) {
 Imath::V2f fbm2(double x, double y, std::uint64_t seed, int octaves, double gain) {
   double sx = 0, sy = 0, amp = 1, norm = 0, freq = 1;
   for (int o = 0; o < octaves; ++o) {
-    sx += amp * noise(x * freq, y * freq, seed + static_cast<std::uint64_t>(o), 0);
-    sy += amp * noise(x * freq, y * freq, seed + static_cast<std::uint64_t>(o), 1);
+    const Imath::V2d n = noise2(x * freq, y * freq, seed + static_cast<std::uint64_t>(o));
+    sx += amp * n.x;
+    sy += amp * n.y;
     norm += amp;
     amp *= gain;
     freq *= 2.0;

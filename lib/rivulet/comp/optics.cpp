@@ -16,7 +16,7 @@ std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double n1, double n2) 
   const double eta = n1 / n2;
   const double k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
   if (k < 0) return std::nullopt;
-  return (d * eta + nf * (eta * cos_i - std::sqrt(k))).normalized();
+  return d * eta + nf * (eta * cos_i - std::sqrt(k));  // unit when d and n are
 }
 
 Vec3 reflect(const Vec3& d, const Vec3& n) {

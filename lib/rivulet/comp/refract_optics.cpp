@@ -20,7 +20,9 @@ Vec2 scene_hit_px(const PaneGeometry& g, const Vec3& p, const Vec3& d, double z_
 
 float highlight(const Vec3& reflected, const Vec3& light, double shininess, double fresnel) {
   const double c = reflected.dot(light);
-  return c > 0 ? static_cast<float>(fresnel * std::pow(c, shininess)) : 0.0f;
+  // Below c^shininess = 1e-6 the highlight is nothing; skip the pow.
+  if (!(c > 0) || (1.0 - c) * shininess > 14.0) return 0.0f;
+  return static_cast<float>(fresnel * std::pow(c, shininess));
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ namespace rivulet::comp {
 
 namespace {
 
+using C = field::AovChannel;
+
 inline float clamp01(float v) {
   return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
 }
@@ -20,63 +22,92 @@ inline float finite_or_zero(float v) {
   return std::isfinite(v) ? v : 0.0f;
 }
 
-}  // namespace
-
-WaterField blend_water(const std::vector<WaterPlanes>& history, const TrailOptions& options,
-                       double pane_width_m, double pane_height_m) {
-  if (history.empty()) throw ValueError("blend_water: no AOV frame given");
-  const WaterPlanes& cur = history.back();
-  for (const WaterPlanes& p : history) {
-    if (p.width != cur.width || p.height != cur.height) {
-      throw ValueError(fmt::format("AOV frames of different sizes ({}x{} and {}x{}) in one trail",
-                                   p.width, p.height, cur.width, cur.height));
+void require_planes(const field::AovFrame& f, const field::AovFrame& size_of, const char* what) {
+  const std::size_t n = static_cast<std::size_t>(size_of.width) * size_of.height;
+  if (f.width != size_of.width || f.height != size_of.height) {
+    throw ValueError(fmt::format("AOV frames of different sizes ({}x{} and {}x{}) in one trail",
+                                 f.width, f.height, size_of.width, size_of.height));
+  }
+  for (C c : {C::Mask, C::Thickness, C::NormalX, C::NormalY, C::NormalZ}) {
+    if (f.plane(c).size() != n) {
+      throw ValueError(fmt::format("{} AOV frame lacks channel {}", what,
+                                   field::kAovChannelNames[static_cast<std::size_t>(c)]));
     }
   }
+}
+
+}  // namespace
+
+WaterField blend_water(field::AovFrame&& current,
+                       const std::vector<const field::AovFrame*>& earlier,
+                       const TrailOptions& options, double pane_width_m, double pane_height_m) {
+  require_planes(current, current, "the current");
+  for (const field::AovFrame* f : earlier) require_planes(*f, current, "an earlier");
   if (!(options.alpha >= 0 && options.alpha <= 1)) {
     throw ValueError(fmt::format("--trail-alpha {} must be in [0, 1]", options.alpha));
   }
-  const std::size_t first =
-      history.size() - std::min<std::size_t>(history.size(), std::max(1, options.frames));
-  const bool trails = options.frames > 1 && history.size() - first > 1 && options.alpha > 0;
+  const std::size_t keep = std::min<std::size_t>(
+      earlier.size(), static_cast<std::size_t>(std::max(1, options.frames) - 1));
+  const std::vector<const field::AovFrame*> history(earlier.end() - static_cast<long>(keep),
+                                                    earlier.end());
+  const bool trails = !history.empty() && options.alpha > 0;
   const float a = static_cast<float>(options.alpha);
-  WaterField field(cur.width, cur.height, pane_width_m, pane_height_m);
-  tbb::parallel_for(0, cur.height, [&](int j) {
-    for (int i = 0; i < cur.width; ++i) {
-      const std::size_t idx = static_cast<std::size_t>(j) * cur.width + i;
-      WaterTexel& t = field.at(i, j);
-      const float m = clamp01(cur.mask[idx]);
-      t.wetness = cur.wetness ? clamp01(cur.wetness[idx]) : 0.0f;
+  const int w = current.width, h = current.height;
+  WaterField field = WaterField::empty(w, h, pane_width_m, pane_height_m);
+  field.coverage = std::move(current.plane(C::Mask));
+  field.thickness_m = std::move(current.plane(C::Thickness));
+  field.nx = std::move(current.plane(C::NormalX));
+  field.ny = std::move(current.plane(C::NormalY));
+  field.nz = std::move(current.plane(C::NormalZ));
+  if (current.plane(C::Wetness).size() == field.coverage.size()) {
+    field.wetness = std::move(current.plane(C::Wetness));
+  }
+  if (trails) field.trail.assign(field.coverage.size(), 0.0f);
+  tbb::parallel_for(0, h, [&](int j) {
+    for (int i = 0; i < w; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * w + i;
+      if (!field.wetness.empty()) field.wetness[k] = clamp01(field.wetness[k]);
+      const float m = clamp01(field.coverage[k]);
+      const float h_cur = std::max(0.0f, finite_or_zero(field.thickness_m[k]));
+      const float cx = finite_or_zero(field.nx[k]), cy = finite_or_zero(field.ny[k]),
+                  cz = finite_or_zero(field.nz[k]);
       float tm = 0, th = 0, tx = 0, ty = 0, tz = 0;
       if (trails) {
-        for (std::size_t f = first; f < history.size(); ++f) {
-          const WaterPlanes& p = history[f];
-          const float mf = clamp01(p.mask[idx]);
+        auto blend = [&](float mf, float hf, float nxf, float nyf, float nzf) {
           tm = tm * (1 - a) + mf * a;
-          th = th * (1 - a) + mf * finite_or_zero(p.thickness_m[idx]) * a;
-          tx = tx * (1 - a) + mf * finite_or_zero(p.nx[idx]) * a;
-          ty = ty * (1 - a) + mf * finite_or_zero(p.ny[idx]) * a;
-          tz = tz * (1 - a) + mf * finite_or_zero(p.nz[idx]) * a;
+          th = th * (1 - a) + mf * hf * a;
+          tx = tx * (1 - a) + mf * nxf * a;
+          ty = ty * (1 - a) + mf * nyf * a;
+          tz = tz * (1 - a) + mf * nzf * a;
+        };
+        for (const field::AovFrame* f : history) {
+          blend(clamp01(f->plane(C::Mask)[k]), finite_or_zero(f->plane(C::Thickness)[k]),
+                finite_or_zero(f->plane(C::NormalX)[k]), finite_or_zero(f->plane(C::NormalY)[k]),
+                finite_or_zero(f->plane(C::NormalZ)[k]));
         }
+        blend(m, h_cur, cx, cy, cz);
       }
-      const float wc = m;
-      const float wt = (1 - m) * tm;
-      t.coverage = wc + wt;
-      if (!(t.coverage > 0)) continue;
+      const float wc = m, wt = (1 - m) * tm;
+      const float coverage = wc + wt;
+      field.coverage[k] = coverage;
+      if (!(coverage > 0)) {
+        field.thickness_m[k] = 0;
+        continue;
+      }
       // The trail's shape at full strength (its normal and thickness per unit coverage), laid
       // under the current drops by coverage.
       const float trail_h = tm > 0 ? th / tm : 0.0f;
-      const float h = std::max(0.0f, finite_or_zero(cur.thickness_m[idx]));
-      t.thickness_m = (wc * h + wt * trail_h) / t.coverage;
-      float nx = wc * finite_or_zero(cur.nx[idx]) + (tm > 0 ? wt * tx / tm : 0.0f);
-      float ny = wc * finite_or_zero(cur.ny[idx]) + (tm > 0 ? wt * ty / tm : 0.0f);
-      float nz = wc * finite_or_zero(cur.nz[idx]) + (tm > 0 ? wt * tz / tm : 0.0f);
+      field.thickness_m[k] = (wc * h_cur + wt * trail_h) / coverage;
+      const float nx = wc * cx + (tm > 0 ? wt * tx / tm : 0.0f);
+      const float ny = wc * cy + (tm > 0 ? wt * ty / tm : 0.0f);
+      const float nz = wc * cz + (tm > 0 ? wt * tz / tm : 0.0f);
       const float len = std::sqrt(nx * nx + ny * ny + nz * nz);
       if (len > 1e-12f) {
-        t.nx = nx / len;
-        t.ny = ny / len;
-        t.nz = nz / len;
+        field.nx[k] = nx / len;
+        field.ny[k] = ny / len;
+        field.nz[k] = nz / len;
       }
-      t.trail = wt / t.coverage;
+      if (trails) field.trail[k] = wt / coverage;
     }
   });
   return field;

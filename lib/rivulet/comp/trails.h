@@ -9,30 +9,22 @@
 #include <vector>
 
 #include "rivulet/comp/water_field.h"
+#include "rivulet/field/aov_frame.h"
 
 namespace rivulet::comp {
-
-/// One frame's AOV planes as the compositor reads them (pointers into float planes of
-/// width x height, row 0 at the top). `wetness` may be null (no film).
-struct WaterPlanes {
-  int width = 0, height = 0;
-  const float* mask = nullptr;
-  const float* thickness_m = nullptr;
-  const float* nx = nullptr;
-  const float* ny = nullptr;
-  const float* nz = nullptr;
-  const float* wetness = nullptr;
-};
 
 struct TrailOptions {
   int frames = 1;       ///< N: frames blended, the current one included (1: no trails)
   double alpha = 0.07;  ///< the thesis's blending factor
 };
 
-/// The water to shade for the current frame, `history` holding the planes of frames
-/// k - N + 1 .. k (oldest first; fewer at the start of a sequence), the last being the current
-/// frame. All planes must have the current frame's size (ValueError otherwise).
-WaterField blend_water(const std::vector<WaterPlanes>& history, const TrailOptions& options,
-                       double pane_width_m, double pane_height_m);
+/// The water to shade for the current frame. `current` needs mask, thickness and N (wetness is
+/// optional); its planes are taken over. `earlier` holds frames k - N + 1 .. k - 1 (oldest first;
+/// fewer at the start of a sequence; more than N - 1 are ignored from the front), each with
+/// mask, thickness and N, the size of `current` (ValueError otherwise). Non-finite values are
+/// read as no water.
+WaterField blend_water(field::AovFrame&& current,
+                       const std::vector<const field::AovFrame*>& earlier,
+                       const TrailOptions& options, double pane_width_m, double pane_height_m);
 
 }  // namespace rivulet::comp

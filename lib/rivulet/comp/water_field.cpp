@@ -1,36 +1,53 @@
-// Pane-space water texels and their bilinear lookup. See water_field.h.
+// Pane-space water planes and their bilinear lookup. See water_field.h.
 #include "rivulet/comp/water_field.h"
 
 #include <cmath>
 
 namespace rivulet::comp {
 
-namespace {
-
-inline bool texel_wet(const WaterTexel& t) {
-  return t.coverage > 0 || t.wetness > 0;
+WaterField::WaterField(int width, int height, double pane_width_m, double pane_height_m)
+    : WaterField(empty(width, height, pane_width_m, pane_height_m)) {
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  coverage.assign(n, 0.0f);
+  thickness_m.assign(n, 0.0f);
+  nx.assign(n, 0.0f);
+  ny.assign(n, 0.0f);
+  nz.assign(n, 1.0f);
+  wetness.assign(n, 0.0f);
+  trail.assign(n, 0.0f);
 }
 
-}  // namespace
-
-bool WaterField::dry_at(double x_m, double y_m) const {
-  const double fx = x_m / pane_width_m_ * width_ - 0.5;
-  const double fy = (pane_height_m_ - y_m) / pane_height_m_ * height_ - 0.5;
-  const int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
-  for (int j = y; j <= y + 1; ++j) {
-    if (j < 0 || j >= height_) continue;
-    for (int i = x; i <= x + 1; ++i) {
-      if (i >= 0 && i < width_ && texel_wet(at(i, j))) return false;
-    }
-  }
-  return true;
+WaterField WaterField::empty(int width, int height, double pane_width_m, double pane_height_m) {
+  WaterField f;
+  f.width_ = width;
+  f.height_ = height;
+  f.pane_width_m_ = pane_width_m;
+  f.pane_height_m_ = pane_height_m;
+  return f;
 }
 
-bool WaterField::all_dry() const {
-  for (const WaterTexel& t : texels_) {
-    if (texel_wet(t)) return false;
-  }
-  return true;
+WaterTexel WaterField::at(int i, int j) const {
+  const std::size_t k = index(i, j);
+  WaterTexel t;
+  t.coverage = coverage[k];
+  t.thickness_m = thickness_m[k];
+  t.nx = nx[k];
+  t.ny = ny[k];
+  t.nz = nz[k];
+  t.wetness = wetness.empty() ? 0.0f : wetness[k];
+  t.trail = trail.empty() ? 0.0f : trail[k];
+  return t;
+}
+
+void WaterField::set(int i, int j, const WaterTexel& t) {
+  const std::size_t k = index(i, j);
+  coverage[k] = t.coverage;
+  thickness_m[k] = t.thickness_m;
+  nx[k] = t.nx;
+  ny[k] = t.ny;
+  nz[k] = t.nz;
+  if (!wetness.empty()) wetness[k] = t.wetness;
+  if (!trail.empty()) trail[k] = t.trail;
 }
 
 WaterTexel WaterField::sample(double x_m, double y_m) const {
@@ -44,19 +61,21 @@ WaterTexel WaterField::sample(double x_m, double y_m) const {
   WaterTexel out;
   out.nz = 0;
   float water_w = 0;
+  const bool has_wet = !wetness.empty(), has_trail = !trail.empty();
   for (int k = 0; k < 4; ++k) {
     if (xs[k] < 0 || ys[k] < 0 || xs[k] >= width_ || ys[k] >= height_) continue;
-    const WaterTexel& t = at(xs[k], ys[k]);
-    out.coverage += w[k] * t.coverage;
-    out.wetness += w[k] * t.wetness;
-    if (t.coverage > 0 || t.thickness_m > 0) {
-      const float ww = w[k] * t.coverage;
+    const std::size_t i = index(xs[k], ys[k]);
+    const float c = coverage[i];
+    out.coverage += w[k] * c;
+    if (has_wet) out.wetness += w[k] * wetness[i];
+    if (c > 0) {
+      const float ww = w[k] * c;
       water_w += ww;
-      out.thickness_m += ww * t.thickness_m;
-      out.nx += ww * t.nx;
-      out.ny += ww * t.ny;
-      out.nz += ww * t.nz;
-      out.trail += ww * t.trail;
+      out.thickness_m += ww * thickness_m[i];
+      out.nx += ww * nx[i];
+      out.ny += ww * ny[i];
+      out.nz += ww * nz[i];
+      if (has_trail) out.trail += ww * trail[i];
     }
   }
   if (water_w > 0) {
@@ -67,12 +86,11 @@ WaterTexel WaterField::sample(double x_m, double y_m) const {
       out.nx /= len;
       out.ny /= len;
       out.nz /= len;
+      return out;
     }
   }
-  if (!(water_w > 0) || !(out.nx * out.nx + out.ny * out.ny + out.nz * out.nz > 0)) {
-    out.nx = out.ny = 0;
-    out.nz = 1;
-  }
+  out.nx = out.ny = 0;
+  out.nz = 1;
   return out;
 }
 
