@@ -24,7 +24,7 @@ namespace rivulet::sim {
 namespace {
 constexpr double kDeg = kPi / 180.0;
 constexpr std::uint8_t kCrossed = 1, kTiny = 2, kDetached = 4, kMoved = 8;
-constexpr std::size_t kParallelGrain = 4096;
+constexpr std::size_t kParallelGrain = 2048, kBlock = 16384;
 
 SurfaceGrid make_grid(const SimParams& p) {
   int cols = p.surface.grid_cols, rows = p.surface.grid_rows;
@@ -95,19 +95,25 @@ void Simulation::substep(std::int64_t frame, int s) {
   y_prev_.resize(n);
   evap_.resize(n);
   flags_.resize(n);
-  if (n >= 2 * kParallelGrain) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kParallelGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        update_drops(r.begin(), r.end(), frame_time);
-                      });
-  } else {
-    update_drops(0, n, frame_time);
-  }
   alive_.assign(n, 1);
   active_.assign(n, 0);
   std::fill(active_.begin() + static_cast<std::ptrdiff_t>(before_emit), active_.end(), 1);
   spawned_.clear();
-  for (std::size_t i = 0; i < n; ++i) settle(i);
+  // Block by block, so a block's drops are still in cache when they settle. update_drops never
+  // reads what settle writes (film, counters, new drops), so this is the same as updating all
+  // drops first, whatever the thread count.
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    if (end - begin >= 2 * kParallelGrain) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, kParallelGrain),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          update_drops(r.begin(), r.end(), frame_time);
+                        });
+    } else {
+      update_drops(begin, end, frame_time);
+    }
+    for (std::size_t i = begin; i < end; ++i) settle(i);
+  }
   for (const Droplet& d : spawned_) {
     state_.drops.push_back(d);
     radius_.push_back(base_radius_m(d));
