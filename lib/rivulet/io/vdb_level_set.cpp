@@ -1,0 +1,170 @@
+// The droplets level set from the water height field (see vdb_level_set.h for the geometry).
+#include "rivulet/io/vdb_level_set.h"
+
+#include <openvdb/tools/Prune.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "rivulet/core/error.h"
+
+namespace rivulet::io {
+
+namespace {
+
+constexpr int kTileColumns = 8;  // = openvdb::FloatTree::LeafNodeType::DIM: tiles own whole leaves
+
+int floor_div(long long v, int d) {
+  return static_cast<int>(v >= 0 ? v / d : -((-v + d - 1) / d));
+}
+
+struct TileKey {
+  int ti, tj;
+  bool operator<(const TileKey& o) const { return ti != o.ti ? ti < o.ti : tj < o.tj; }
+  bool operator==(const TileKey& o) const { return ti == o.ti && tj == o.tj; }
+};
+
+/// The 8x8-column tiles that any drop's reach (plus the band) touches, sorted, unique.
+std::vector<TileKey> touched_tiles(const field::HeightField& field, double voxel_m, double band_m) {
+  std::vector<TileKey> tiles;
+  for (const field::CapShape& c : field.caps()) {
+    if (!(c.reach_m > 0)) continue;
+    const double r = c.reach_m + band_m;
+    const int t0 = floor_div(std::llround(std::floor((c.x_m - r) / voxel_m)), kTileColumns);
+    const int t1 = floor_div(std::llround(std::ceil((c.x_m + r) / voxel_m)), kTileColumns);
+    const int u0 = floor_div(std::llround(std::floor((c.y_m - r) / voxel_m)), kTileColumns);
+    const int u1 = floor_div(std::llround(std::ceil((c.y_m + r) / voxel_m)), kTileColumns);
+    for (int tj = u0; tj <= u1; ++tj)
+      for (int ti = t0; ti <= t1; ++ti) tiles.push_back({ti, tj});
+  }
+  std::sort(tiles.begin(), tiles.end());
+  tiles.erase(std::unique(tiles.begin(), tiles.end()), tiles.end());
+  return tiles;
+}
+
+/// One thread's share of the grids (tiles are disjoint, so the trees merge node by node).
+struct Partial {
+  openvdb::FloatGrid::Ptr level_set;
+  openvdb::Vec3SGrid::Ptr velocity;
+};
+
+class ColumnWriter {
+ public:
+  ColumnWriter(const field::HeightField& field, const LevelSetOptions& o)
+      : field_(field),
+        voxel_(o.voxel_m),
+        band_(o.half_width_voxels * o.voxel_m),
+        sign_(o.face == field::DropsFace::Near ? 1 : -1),
+        velocity_(o.velocity) {}
+
+  void write_tile(const TileKey& t, Partial& out) const {
+    auto ls = out.level_set->getAccessor();
+    auto vel = out.velocity->getAccessor();
+    for (int dj = 0; dj < kTileColumns; ++dj) {
+      for (int di = 0; di < kTileColumns; ++di) {
+        const int i = t.ti * kTileColumns + di, j = t.tj * kTileColumns + dj;
+        write_column(i, j, ls, vel);
+      }
+    }
+  }
+
+ private:
+  void write_column(int i, int j, openvdb::FloatGrid::Accessor& ls,
+                    openvdb::Vec3SGrid::Accessor& vel) const {
+    const field::WaterSample s = field_.sample(i * voxel_, j * voxel_);
+    if (s.drop < 0 || !std::isfinite(s.cap_field_m)) return;
+    const double f = s.cap_field_m;
+    const double norm = std::sqrt(1.0 + s.cap_dx * s.cap_dx + s.cap_dy * s.cap_dy);
+    if (-f / norm >= band_) return;  // the whole column is outside the band
+    const sim::Droplet& drop = field_.drops()[static_cast<std::size_t>(s.drop)];
+    const openvdb::Vec3s v(static_cast<float>(drop.vx_m_s), static_cast<float>(drop.vy_m_s), 0.f);
+    // Voxel row n has z' = (n + 1/2) voxel; its index z is n near, -n far (z' grows away from
+    // the glass on both faces). Rows from z' = -band to z' = max(f, 0) + band.
+    const int n0 = static_cast<int>(std::floor(-band_ / voxel_ - 0.5));
+    const int n1 = static_cast<int>(std::ceil((std::max(f, 0.0) + band_) / voxel_ - 0.5));
+    const float background = static_cast<float>(band_);
+    for (int n = n0; n <= n1; ++n) {
+      const double z = (n + 0.5) * voxel_;
+      const double d = std::max((z - f) / norm, -z);
+      if (d >= band_) continue;
+      const openvdb::Coord xyz(i, j, sign_ * n);
+      if (d <= -band_) {
+        ls.setValueOff(xyz, -background);
+      } else {
+        ls.setValueOn(xyz, static_cast<float>(d));
+        if (velocity_) vel.setValueOn(xyz, v);
+      }
+    }
+  }
+
+  const field::HeightField& field_;
+  double voxel_, band_;
+  int sign_;
+  bool velocity_;
+};
+
+}  // namespace
+
+openvdb::math::Transform::Ptr droplet_transform(const LevelSetOptions& o) {
+  if (!(o.voxel_m > 0) || !std::isfinite(o.voxel_m)) {
+    throw ValueError(fmt::format("voxel size {} m: expected a positive size", o.voxel_m));
+  }
+  auto transform = openvdb::math::Transform::createLinearTransform(o.voxel_m);
+  const double offset =
+      o.face == field::DropsFace::Near ? 0.5 * o.voxel_m : -o.glass_thickness_m - 0.5 * o.voxel_m;
+  transform->postTranslate(openvdb::Vec3d(0, 0, offset));
+  return transform;
+}
+
+DropletGrids build_droplet_grids(const field::HeightField& field, const LevelSetOptions& o) {
+  openvdb::initialize();
+  if (!(o.half_width_voxels >= 1) || !std::isfinite(o.half_width_voxels)) {
+    throw ValueError(
+        fmt::format("narrow band of {} voxels: expected at least 1", o.half_width_voxels));
+  }
+  const auto transform = droplet_transform(o);
+  const double band_m = o.half_width_voxels * o.voxel_m;
+  const float background = static_cast<float>(band_m);
+  const std::vector<TileKey> tiles = touched_tiles(field, o.voxel_m, band_m);
+  const ColumnWriter writer(field, o);
+
+  tbb::enumerable_thread_specific<Partial> partials([&] {
+    return Partial{openvdb::FloatGrid::create(background),
+                   openvdb::Vec3SGrid::create(openvdb::Vec3s(0))};
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size(), 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      Partial& p = partials.local();
+                      for (std::size_t k = r.begin(); k != r.end(); ++k)
+                        writer.write_tile(tiles[k], p);
+                    });
+
+  DropletGrids out;
+  out.droplets = openvdb::FloatGrid::create(background);
+  if (o.velocity) out.velocity = openvdb::Vec3SGrid::create(openvdb::Vec3s(0));
+  for (Partial& p : partials) {
+    out.droplets->tree().merge(p.level_set->tree(), openvdb::MERGE_NODES);
+    if (o.velocity) out.velocity->tree().merge(p.velocity->tree(), openvdb::MERGE_NODES);
+  }
+  openvdb::tools::pruneLevelSet(out.droplets->tree());
+  out.droplets->setTransform(transform);
+  out.droplets->setName("droplets");
+  out.droplets->setGridClass(openvdb::GRID_LEVEL_SET);
+  if (o.velocity) {
+    openvdb::tools::prune(out.velocity->tree());
+    out.velocity->setTransform(transform->copy());
+    out.velocity->setName("velocity");
+    out.velocity->setVectorType(openvdb::VEC_CONTRAVARIANT_RELATIVE);
+    out.velocity->setIsInWorldSpace(true);
+  }
+  return out;
+}
+
+}  // namespace rivulet::io

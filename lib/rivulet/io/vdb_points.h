@@ -1,0 +1,22 @@
+/// @file vdb_points.h
+/// @brief The drops of one frame as OpenVDB points (`PointDataGrid` "drops", openvdb::points) for
+/// Houdini: P at the centre of each drop's contact disc on the glass face that `face` names
+/// (world space, metres), v its velocity (m/s), volume (m^3) and id (the drop's stable id).
+#pragma once
+
+#include <vector>
+
+#include <openvdb/points/PointDataGrid.h>
+
+#include "rivulet/field/aov_frame.h"
+#include "rivulet/sim/droplet.h"
+
+namespace rivulet::io {
+
+/// Points for the drops with a positive volume and a finite position. The grid's voxel size is
+/// picked by openvdb::points::computeVoxelSize (about 8 points a voxel).
+openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Droplet>& drops,
+                                                      field::DropsFace face,
+                                                      double glass_thickness_m);
+
+}  // namespace rivulet::io

@@ -1,0 +1,68 @@
+// One frame's VDB: droplets level set, optional velocity and points, metadata, atomic write.
+#include "rivulet/io/vdb_writer.h"
+
+#include <openvdb/openvdb.h>
+
+#include <fmt/format.h>
+
+#include "rivulet/core/atomic_file.h"
+#include "rivulet/core/error.h"
+#include "rivulet/io/vdb_level_set.h"
+#include "rivulet/io/vdb_points.h"
+
+namespace rivulet::io {
+
+namespace {
+
+void insert_metadata(openvdb::MetaMap& meta, const AovHeader& h) {
+  meta.insertMeta(kAttrFrame, openvdb::Int32Metadata(h.frame));
+  meta.insertMeta(kAttrPaneSize,
+                  openvdb::Vec2DMetadata(openvdb::Vec2d(h.pane_width_m, h.pane_height_m)));
+  meta.insertMeta(kAttrDropsSide, openvdb::StringMetadata(drops_side_name(h.drops_side)));
+  meta.insertMeta(kAttrGlassThickness, openvdb::DoubleMetadata(h.glass_thickness_m));
+  meta.insertMeta(kAttrVersion, openvdb::StringMetadata(h.version));
+  meta.insertMeta(kAttrConfigHash, openvdb::StringMetadata(h.config_hash));
+  meta.insertMeta(kAttrCommandLine, openvdb::StringMetadata(h.command_line));
+  meta.insertMeta("framesPerSecond", openvdb::DoubleMetadata(h.fps));
+}
+
+}  // namespace
+
+void write_vdb(const std::string& path, const field::HeightField& field, const AovHeader& header,
+               const VdbOptions& options) {
+  LevelSetOptions lo;
+  lo.voxel_m = options.voxel_m;
+  lo.half_width_voxels = options.half_width_voxels;
+  lo.face = header.drops_side;
+  lo.glass_thickness_m = header.glass_thickness_m;
+  lo.velocity = options.velocity;
+  openvdb::GridPtrVec grids;
+  try {
+    const DropletGrids built = build_droplet_grids(field, lo);
+    grids.push_back(built.droplets);
+    if (built.velocity) grids.push_back(built.velocity);
+    if (options.points) {
+      grids.push_back(
+          build_drop_points(field.drops(), header.drops_side, header.glass_thickness_m));
+    }
+    openvdb::MetaMap file_meta;
+    insert_metadata(file_meta, header);
+    for (const auto& g : grids) insert_metadata(*g, header);
+    core::AtomicFile out(path);
+    openvdb::io::File(out.temp_path()).write(grids, file_meta);
+    out.commit();
+  } catch (Error& e) {
+    if (e.message().find(path) == std::string::npos) e.add_context(fmt::format("VDB '{}'", path));
+    throw;
+  } catch (const std::exception& e) {
+    throw IoError(fmt::format("cannot write VDB '{}': {}", path, e.what()));
+  }
+}
+
+void write_vdb(const std::string& path, const std::vector<sim::Droplet>& drops,
+               const sim::SurfaceGrid& grid, const AovHeader& header, const VdbOptions& options) {
+  const field::HeightField field(drops, &grid);
+  write_vdb(path, field, header, options);
+}
+
+}  // namespace rivulet::io
