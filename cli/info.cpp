@@ -90,7 +90,7 @@ void setup_info(CLI::App& app, CommonOptions& common) {
       "(resolved, with hash)");
   cmd->add_option("files", options->files, "Files to describe (.exr, .vdb, .yaml)")
       ->required()
-      ->type_name("FILE...");
+      ->type_name("FILE");
   cmd->add_flag("--json-stdout", options->json_stdout,
                 "Print the reports as a JSON array on stdout instead of text (the global "
                 "--json FILE writes the same reports to FILE)");

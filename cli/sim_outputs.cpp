@@ -1,4 +1,5 @@
-// Per-frame outputs of `rivulet sim` (issue #4): AOV EXRs from the field rasteriser.
+// Per-frame outputs of `rivulet sim` (issue #4): AOV EXRs from the field rasteriser, VDB level
+// sets from the same height field.
 #include "cli/sim_outputs.h"
 
 #include <cmath>
@@ -20,6 +21,8 @@ namespace {
 
 constexpr int kMaxResolution = 32768;
 constexpr int kDefaultWidth = 1024;
+constexpr double kDefaultVoxelMm = 0.25;
+constexpr double kMinVoxelMm = 0.001, kMaxVoxelMm = 100;
 
 core::FramePattern frame_pattern(const std::string& option, const std::string& text,
                                  std::size_t n_frames) {
@@ -74,6 +77,13 @@ void add_sim_output_options(CLI::App& cmd, SimOutputOptions& o) {
                  "AOV raster WIDTHxHEIGHT (default: 1024 wide, the pane's aspect)");
   cmd.add_option("--compression", o.compression,
                  "AOV EXR compression: zip (default), zips, piz, rle, none (lossless only)");
+  cmd.add_option(
+      "--vdb", o.vdb,
+      "VDB pattern, one file a frame, e.g. out/drops.####.vdb: the `droplets` level set");
+  cmd.add_option("--voxel-mm", o.voxel_mm, "VDB voxel size in millimetres (default 0.25)");
+  cmd.add_flag("--vdb-velocity", o.vdb_velocity, "Also write the `velocity` grid into the VDB");
+  cmd.add_flag("--vdb-points", o.vdb_points,
+               "Also write the drops as OpenVDB points (`drops`: P, v, volume, id) into the VDB");
   cmd.add_flag("--no-clobber", o.no_clobber, "Refuse to overwrite existing output files");
 }
 
@@ -91,6 +101,7 @@ SimOutputContext output_context_of(const sim::SimParams& p) {
 SimOutputs::SimOutputs(SimOutputOptions options, SimOutputContext context,
                        const std::vector<int>& frames)
     : options_(std::move(options)), context_(std::move(context)) {
+  setup_vdb(frames);
   if (options_.aov.empty()) {
     if (!options_.resolution.empty())
       throw UsageError("--resolution is given but no --aov to write at that resolution");
@@ -109,17 +120,45 @@ SimOutputs::SimOutputs(SimOutputOptions options, SimOutputContext context,
   }
   aov_ = frame_pattern("--aov", options_.aov, frames.size());
   check_outputs("--aov", *aov_, frames, context_, options_.no_clobber);
+  if (vdb_)
+    for (int frame : frames)
+      if (same_file(vdb_->expand(frame), aov_->expand(frame)))
+        throw UsageError(fmt::format("--vdb and --aov both write '{}'", vdb_->expand(frame)));
+}
+
+void SimOutputs::setup_vdb(const std::vector<int>& frames) {
+  if (options_.vdb.empty()) {
+    if (options_.voxel_mm != 0 || options_.vdb_velocity || options_.vdb_points)
+      throw UsageError("--voxel-mm, --vdb-velocity and --vdb-points need --vdb");
+    return;
+  }
+  const double voxel_mm = options_.voxel_mm == 0 ? kDefaultVoxelMm : options_.voxel_mm;
+  if (!(voxel_mm >= kMinVoxelMm && voxel_mm <= kMaxVoxelMm))
+    throw UsageError(fmt::format("--voxel-mm {}: expected a voxel size from {} to {} mm", voxel_mm,
+                                 kMinVoxelMm, kMaxVoxelMm));
+  vdb_options_.voxel_m = voxel_mm * 1e-3;
+  vdb_options_.velocity = options_.vdb_velocity;
+  vdb_options_.points = options_.vdb_points;
+  vdb_ = frame_pattern("--vdb", options_.vdb, frames.size());
+  check_outputs("--vdb", *vdb_, frames, context_, options_.no_clobber);
 }
 
 void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
                              int frame) {
-  if (!aov_) return;
+  if (!any()) return;
   const field::HeightField height(drops, &grid);
+  const io::AovHeader h = header_of(frame);
+  if (vdb_) io::write_vdb(vdb_->expand(frame), height, h, vdb_options_);
+  if (!aov_) return;
   field::AovOptions ao;
   ao.face = context_.drops_side;
   ao.fps = context_.fps;
   const field::RasterSpec raster{width_, height_, context_.pane_width_m, context_.pane_height_m};
   field::rasterise_aovs(height, &grid, raster, ao, planes_);
+  io::write_aov_exr(aov_->expand(frame), planes_, h, compression_);
+}
+
+io::AovHeader SimOutputs::header_of(int frame) const {
   io::AovHeader h;
   h.frame = frame;
   h.fps = context_.fps;
@@ -130,7 +169,7 @@ void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::
   h.version = rivulet::version();
   h.config_hash = context_.config_hash;
   h.command_line = context_.command_line;
-  io::write_aov_exr(aov_->expand(frame), planes_, h, compression_);
+  return h;
 }
 
 nlohmann::json SimOutputs::summary() const {
@@ -139,6 +178,12 @@ nlohmann::json SimOutputs::summary() const {
     j["aov"] = aov_->text();
     j["resolution"] = {width_, height_};
     j["compression"] = io::aov_compression_name(compression_);
+  }
+  if (vdb_) {
+    j["vdb"] = vdb_->text();
+    j["voxelMm"] = vdb_options_.voxel_m * 1e3;
+    j["vdbVelocity"] = vdb_options_.velocity;
+    j["vdbPoints"] = vdb_options_.points;
   }
   return j;
 }

@@ -18,6 +18,7 @@
 #include "rivulet/core/frames.h"
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/io/aov_writer.h"
+#include "rivulet/io/vdb_writer.h"
 #include "rivulet/sim/droplet.h"
 #include "rivulet/sim/params.h"
 #include "rivulet/sim/simulation.h"
@@ -30,11 +31,17 @@ struct SimOutputOptions {
   std::string aov;                  ///< --aov pattern, e.g. out/drops.####.exr
   std::string resolution;           ///< --resolution WxH (default: 1024 wide, the pane's aspect)
   std::string compression = "zip";  ///< --compression zip|zips|piz|rle|none
+  // VDB level sets
+  std::string vdb;            ///< --vdb pattern, e.g. out/drops.####.vdb
+  double voxel_mm = 0;        ///< --voxel-mm (0: not given, 0.25)
+  bool vdb_velocity = false;  ///< --vdb-velocity: also the velocity grid
+  bool vdb_points = false;    ///< --vdb-points: also the drops as OpenVDB points
   // shared by every output
   bool no_clobber = false;  ///< --no-clobber: refuse to overwrite existing outputs
 };
 
-/// Adds --aov, --resolution, --compression, --no-clobber to `cmd`.
+/// Adds --aov, --resolution, --compression, --vdb, --voxel-mm, --vdb-velocity, --vdb-points,
+/// --no-clobber to `cmd`.
 void add_sim_output_options(CLI::App& cmd, SimOutputOptions& options);
 
 /// What the writers need to know about the pane and the run (from the sim's params).
@@ -57,14 +64,15 @@ class SimOutputs {
   /// IoError naming the option and the path at fault.
   SimOutputs(SimOutputOptions options, SimOutputContext context, const std::vector<int>& frames);
 
-  bool any() const { return aov_.has_value(); }
+  bool any() const { return aov_.has_value() || vdb_.has_value(); }
   /// Writes the outputs of `frame` from the current drops and surface grid.
   void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid, int frame);
   /// Same, from the simulation's current state.
   void write_frame(const sim::Simulation& sim, int frame) {
     write_frame(sim.drops(), sim.grid(), frame);
   }
-  /// {"aov": pattern, "resolution": [w, h], "compression": name} for the --json summary.
+  /// {"aov": pattern, "resolution": [w, h], "compression": name, "vdb": pattern, "voxelMm",
+  /// "vdbVelocity", "vdbPoints"} for the --json summary.
   nlohmann::json summary() const;
   int width() const { return width_; }
   int height() const { return height_; }
@@ -76,6 +84,11 @@ class SimOutputs {
   int width_ = 0, height_ = 0;
   io::AovCompression compression_ = io::AovCompression::Zip;
   field::AovFrame planes_;  ///< reused from frame to frame
+  std::optional<core::FramePattern> vdb_;
+  io::VdbOptions vdb_options_;
+
+  void setup_vdb(const std::vector<int>& frames);
+  io::AovHeader header_of(int frame) const;
 };
 
 /// Parses "2048x1152". Throws UsageError naming `option` and the text.
