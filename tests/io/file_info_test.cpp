@@ -55,6 +55,41 @@ TEST(FileInfo, RefusesMissingFoldersAndForeignFilesNamingThem) {
   EXPECT_NE(message.find("not an OpenEXR image"), std::string::npos) << message;
 }
 
+TEST(FileInfo, ConfigIsResolvedWithDefaultsAndHashed) {
+  const fs::path a = write_bytes("a.yaml", "seed: 7\npane: { tilt_deg: 45 }\n");
+  const fs::path b = write_bytes("b.yaml", "pane: { tilt_deg: 45 }\nseed: 7\n");
+  const nlohmann::json ra = file_info(a.string()), rb = file_info(b.string());
+  fs::remove(a);
+  fs::remove(b);
+  EXPECT_EQ(ra["format"], "rivulet config");
+  const std::string hash = ra["hash"];
+  EXPECT_EQ(hash.size(), 16u);
+  EXPECT_EQ(hash.find_first_not_of("0123456789abcdef"), std::string::npos) << hash;
+  // The same config written in another order resolves to the same text and hash.
+  EXPECT_EQ(ra["hash"], rb["hash"]);
+  EXPECT_EQ(ra["yaml"], rb["yaml"]);
+  const std::string yaml = ra["yaml"];
+  EXPECT_NE(yaml.find("seed: 7"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("tilt_deg: 45"), std::string::npos) << yaml;
+  // Defaults are filled in (DESIGN.md: drops_side far, 5 mm glass).
+  EXPECT_NE(yaml.find("drops_side: far"), std::string::npos) << yaml;
+  EXPECT_NE(format_file_info(ra).find("rivulet config, hash " + hash), std::string::npos);
+}
+
+TEST(FileInfo, BadConfigKeyIsAConfigErrorNamingFileAndKey) {
+  const fs::path c = write_bytes("bad.yaml", "seed: 1\npane: { tilt_dge: 45 }\n");
+  try {
+    file_info(c.string());
+    fs::remove(c);
+    FAIL() << "a misspelt key was accepted";
+  } catch (const ConfigError& e) {
+    fs::remove(c);
+    const std::string message = e.what();
+    EXPECT_NE(message.find(c.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("tilt_dge"), std::string::npos) << message;
+  }
+}
+
 TEST(FileInfo, TextReportShowsWindowsAndChannels) {
   const nlohmann::json report = {
       {"path", "a.exr"},

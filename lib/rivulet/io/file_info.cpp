@@ -8,9 +8,11 @@
 
 #include <fmt/format.h>
 
+#include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
 #include "rivulet/io/exr_info.h"
 #include "rivulet/io/vdb_info.h"
+#include "rivulet/sim/sim_config.h"
 
 namespace rivulet::io {
 
@@ -24,8 +26,16 @@ bool has_yaml_extension(const std::string& path) {
   return ext == ".yaml" || ext == ".yml";
 }
 
+/// The config resolved against the simulation's schema (defaults filled in, cross-key checks
+/// run), as canonical YAML with its hash: what `rivulet sim --config` would run.
 nlohmann::json config_file_info(const std::string& path) {
-  throw IoError(fmt::format("'{}': config reports are not available in this build", path));
+  const core::Config config = core::Config::load_file(path);
+  const core::ResolvedConfig resolved = sim::sim_schema().resolve(config);
+  sim::params_from_config(resolved, &config);
+  return {{"path", path},
+          {"format", "rivulet config"},
+          {"hash", resolved.hash()},
+          {"yaml", resolved.to_yaml()}};
 }
 
 std::string compact(const json& value) {

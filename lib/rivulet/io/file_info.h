@@ -18,9 +18,9 @@ enum class FileKind { Exr, Vdb, Config, Unknown };
 FileKind sniff_file_kind(const std::string& path);
 
 /// The report on one file (see exr_file_info, vdb_file_info; configs give {"path", "format":
-/// "rivulet config", "hash", "config": the resolved tree, "yaml"}). Throws IoError naming the
-/// file when it is missing, not an image, volume or config, or damaged; a config error keeps
-/// its ConfigError with file:line:column.
+/// "rivulet config", "hash", "yaml": the resolved config with defaults, as canonical YAML}). Throws
+/// IoError naming the file when it is missing, not an image, volume or config, or damaged; a config
+/// error keeps its ConfigError with file:line:column.
 nlohmann::json file_info(const std::string& path);
 
 /// A report as indented text for a terminal.
