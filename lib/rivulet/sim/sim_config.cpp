@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -195,19 +196,31 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   std::size_t k = 0;
   for (auto it = items ? items.begin() : YAML::const_iterator(); items && it != items.end();
        ++it, ++k) {
-    if (check) {
-      for (const char* key : {"x_m", "y_m", "volume_ul"}) {
-        if (!(*given_it)[key]) {
+    if (check) {  // iterate the item's keys once (yaml-cpp's lookups by key are linear)
+      int seen = 0;
+      for (auto kv = given_it->begin(); kv != given_it->end(); ++kv) {
+        const std::string& key = kv->first.Scalar();
+        seen |= key == "x_m" ? 1 : key == "y_m" ? 2 : key == "volume_ul" ? 4 : 0;
+      }
+      for (const auto& [bit, key] : {std::pair{1, "x_m"}, {2, "y_m"}, {4, "volume_ul"}}) {
+        if (!(seen & bit)) {
           fail(source, fmt::format("drops[{}]", k),
                fmt::format("drops[{}].{} is required", k, key));
         }
       }
       ++given_it;
     }
-    const YAML::Node item = *it;
-    auto number = [&](const char* key) { return item[key].as<double>(); };
-    p.drops.push_back({number("x_m"), number("y_m"), number("volume_ul") * 1e-9, number("vx_m_s"),
-                       number("vy_m_s")});
+    ScriptedDrop d;
+    for (auto kv = it->begin(); kv != it->end(); ++kv) {
+      const std::string& key = kv->first.Scalar();
+      const double v = kv->second.as<double>();
+      if (key == "x_m") d.x_m = v;
+      if (key == "y_m") d.y_m = v;
+      if (key == "volume_ul") d.volume_m3 = v * 1e-9;
+      if (key == "vx_m_s") d.vx_m_s = v;
+      if (key == "vy_m_s") d.vy_m_s = v;
+    }
+    p.drops.push_back(d);
   }
   return p;
 }
