@@ -4,6 +4,7 @@
 // `rivulet comp` (refract, trails) and `rivulet review` (JPEGs through an OCIO display/view,
 // a contact sheet, an MP4 when ffmpeg is installed). At the end it prints the time of each
 // stage, what it wrote where, and the commands it ran, so the newcomer can redo each by hand.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -230,10 +231,17 @@ class DemoRun {
     stages_.push_back(stage);
   }
 
+  // The AOVs are rendered at half the plate's size: the comp samples them in pane space, drops
+  // stay 5-20 AOV pixels wide, and reading 12 frames of them for the trails of every comp frame
+  // costs a quarter as much (it is most of the demo's time at full size).
+  std::string aov_resolution() const {
+    return fmt::format("{}x{}", std::max(16, res_.width / 2), std::max(16, res_.height / 2));
+  }
+
   void run_sim() {
     run_rivulet("sim",
                 {"sim", "--config", path("demo.yaml"), "--frames", frames_, "--aov",
-                 path("aov/drops.####.exr"), "--resolution", options_.resolution},
+                 path("aov/drops.####.exr"), "--resolution", aov_resolution()},
                 {path("aov/drops.####.exr"), path("vdb/drops.####.vdb")},
                 {"--vdb", path("vdb/drops.####.vdb")});
   }
@@ -325,7 +333,8 @@ void setup_demo(CLI::App& app, CommonOptions& common) {
       ->capture_default_str();
   cmd->add_option("--frames", options->frames, "Number of frames (1 to 10000)")
       ->capture_default_str();
-  cmd->add_option("--resolution", options->resolution, "Plate and AOV size, WIDTHxHEIGHT")
+  cmd->add_option("--resolution", options->resolution,
+                  "Plate size, WIDTHxHEIGHT (the AOVs are half of it)")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the plate and the simulation")
       ->capture_default_str();

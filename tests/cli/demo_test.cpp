@@ -101,7 +101,11 @@ TEST(LongDemo, SmallRunWritesEveryOutputAndPrintsTheCommandsItRan) {
   const fs::path out = dir.path() / "out";
   EXPECT_EQ(count_files(out / "plate", ".exr"), 4u);
   EXPECT_EQ(count_files(out / "aov", ".exr"), 4u);
-  EXPECT_GE(count_files(out / "vdb", ".vdb"), 1u);
+  const bool sim_writes_vdb =
+      run_shell("rivulet sim --help", dir.path()).output.find("--vdb") != std::string::npos;
+  if (sim_writes_vdb) {
+    EXPECT_EQ(count_files(out / "vdb", ".vdb"), 4u);
+  }
   EXPECT_EQ(count_files(out / "comp", ".exr"), 4u);
   EXPECT_EQ(count_files(out / "review", ".jpg"), 4u);
   EXPECT_TRUE(fs::exists(out / "review" / "contact-sheet.png"));
