@@ -1,7 +1,11 @@
 // Plates and water fields made in code for the compositor's tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/SignedFloodFill.h>
 
 #include "rivulet/comp/pane_geometry.h"
 #include "rivulet/comp/pixel_boxes.h"
@@ -49,6 +53,53 @@ inline void add_cap(WaterField& field, double cx, double cy, double a_m, double 
       field.set(i, j, t);
     }
   }
+}
+
+/// Writes into `grid` the level set of a spherical cap of base radius a and contact angle theta
+/// on the glass face z = face, on the side `sign` (-1: below the face, far side):
+/// SDF = max(sphere, half-space), kept where it is closer than the grid's background.
+inline void add_cap_level_set(openvdb::FloatGrid& grid, double cx, double cy, double face, double a,
+                              double theta_deg, double sign) {
+  const double voxel = grid.voxelSize()[0];
+  const double theta = theta_deg * M_PI / 180.0;
+  const double radius = a / std::sin(theta);
+  const openvdb::Vec3d centre(cx, cy, face - sign * radius * std::cos(theta));
+  const float band = grid.background();
+  auto acc = grid.getAccessor();
+  const int n = static_cast<int>(std::ceil((a + 4 * voxel) / voxel));
+  const int k0 = static_cast<int>(std::floor(face / voxel));
+  const int ci = static_cast<int>(std::lround(cx / voxel)),
+            cj = static_cast<int>(std::lround(cy / voxel));
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      for (int k = -n; k <= n; ++k) {
+        const openvdb::Coord c(ci + i, cj + j, k0 + k);
+        const openvdb::Vec3d p = grid.transform().indexToWorld(c);
+        const double sphere = (p - centre).length() - radius;
+        const double half = sign * (face - p.z());  // > 0 on the glass side
+        const float d = static_cast<float>(std::max(sphere, half));
+        if (std::abs(d) < band && d < acc.getValue(c)) acc.setValue(c, d);
+      }
+    }
+  }
+}
+
+/// An empty level-set grid with a 3-voxel band.
+inline openvdb::FloatGrid::Ptr level_set_grid(double voxel) {
+  openvdb::initialize();
+  auto grid = openvdb::FloatGrid::create(static_cast<float>(3 * voxel));
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(voxel));
+  grid->setGridClass(openvdb::GRID_LEVEL_SET);
+  return grid;
+}
+
+/// One cap's level set (see add_cap_level_set), flood-filled.
+inline openvdb::FloatGrid::Ptr cap_level_set(double cx, double cy, double face, double a,
+                                             double theta_deg, double sign, double voxel) {
+  auto grid = level_set_grid(voxel);
+  add_cap_level_set(*grid, cx, cy, face, a, theta_deg, sign);
+  openvdb::tools::signedFloodFill(grid->tree());
+  return grid;
 }
 
 inline GlassSpec glass(double w, double h, field::DropsFace side = field::DropsFace::Far) {

@@ -7,7 +7,6 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <openvdb/tools/SignedFloodFill.h>
 
 #include "comp_fixtures.h"
 
@@ -15,39 +14,8 @@ namespace rivulet::comp {
 namespace {
 
 using testing::add_cap;
+using testing::cap_level_set;
 using testing::glass;
-
-// Level set of a spherical cap of base radius a and contact angle theta on the glass face z =
-// face, on the side `sign` (-1: below the face, far side). SDF = max(sphere, half-space).
-openvdb::FloatGrid::Ptr cap_level_set(double cx, double cy, double face, double a, double theta_deg,
-                                      double sign, double voxel) {
-  openvdb::initialize();
-  const double theta = theta_deg * M_PI / 180.0;
-  const double radius = a / std::sin(theta);
-  const openvdb::Vec3d centre(cx, cy, face - sign * radius * std::cos(theta));
-  const float band = static_cast<float>(3 * voxel);
-  auto grid = openvdb::FloatGrid::create(band);
-  grid->setTransform(openvdb::math::Transform::createLinearTransform(voxel));
-  grid->setGridClass(openvdb::GRID_LEVEL_SET);
-  auto acc = grid->getAccessor();
-  const int n = static_cast<int>(std::ceil((a + 4 * voxel) / voxel));
-  const int k0 = static_cast<int>(std::floor(face / voxel));
-  for (int i = -n; i <= n; ++i) {
-    for (int j = -n; j <= n; ++j) {
-      for (int k = -n; k <= n; ++k) {
-        const openvdb::Coord c(static_cast<int>(std::lround(cx / voxel)) + i,
-                               static_cast<int>(std::lround(cy / voxel)) + j, k0 + k);
-        const openvdb::Vec3d p = grid->transform().indexToWorld(c);
-        const double sphere = (p - centre).length() - radius;
-        const double half = sign * (face - p.z());  // > 0 on the glass side
-        const double d = std::max(sphere, half);
-        if (std::abs(d) < band) acc.setValue(c, static_cast<float>(d));
-      }
-    }
-  }
-  openvdb::tools::signedFloodFill(grid->tree());
-  return grid;
-}
 
 struct Scene {
   WaterField water{400, 200, 0.04, 0.02};

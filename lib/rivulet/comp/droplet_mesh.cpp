@@ -6,6 +6,7 @@
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -23,33 +24,37 @@ struct DropletMesh::Embree {
   }
 };
 
-DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z)
+DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, double adaptivity)
     : embree_(std::make_unique<Embree>()) {
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> tris;
   std::vector<openvdb::Vec4I> quads;
-  openvdb::tools::volumeToMesh(grid, points, tris, quads, 0.0, 0.0, true);
+  openvdb::tools::volumeToMesh(grid, points, tris, quads, 0.0, adaptivity, true);
   const double voxel = grid.voxelSize()[0];
   const std::size_t nv = points.size();
   vertices_.resize(nv * 3);
   normals_.resize(nv * 3);
-  tbb::parallel_for(std::size_t(0), nv, [&](std::size_t i) {
-    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
-        sampler(grid.getConstAccessor(), grid.transform());
-    const openvdb::Vec3d p = points[i];
-    openvdb::Vec3d g;
-    for (int a = 0; a < 3; ++a) {
-      openvdb::Vec3d e(0.0);
-      e[a] = voxel;
-      g[a] = sampler.wsSample(p + e) - sampler.wsSample(p - e);
-    }
-    const double len = g.length();
-    if (len > 0) g /= len;
-    for (int a = 0; a < 3; ++a) {
-      vertices_[i * 3 + a] = static_cast<float>(p[a]);
-      normals_[i * 3 + a] = static_cast<float>(g[a]);
-    }
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, nv, 4096),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
+            sampler(grid.getConstAccessor(), grid.transform());
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          const openvdb::Vec3d p = points[i];
+          openvdb::Vec3d g;
+          for (int a = 0; a < 3; ++a) {
+            openvdb::Vec3d e(0.0);
+            e[a] = voxel;
+            g[a] = sampler.wsSample(p + e) - sampler.wsSample(p - e);
+          }
+          const double len = g.length();
+          if (len > 0) g /= len;
+          for (int a = 0; a < 3; ++a) {
+            vertices_[i * 3 + a] = static_cast<float>(p[a]);
+            normals_[i * 3 + a] = static_cast<float>(g[a]);
+          }
+        }
+      });
   const double on_glass = 0.5 * voxel;
   auto keep = [&](unsigned a, unsigned b, unsigned c) {
     for (unsigned v : {a, b, c}) {
@@ -71,7 +76,7 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z)
   embree_->device = rtcNewDevice("threads=0");
   if (!embree_->device) throw Error("Embree: could not create a device");
   embree_->scene = rtcNewScene(embree_->device);
-  rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_MEDIUM);
+  rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_LOW);
   if (!triangles_.empty()) {
     RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(),

@@ -25,8 +25,10 @@ struct MeshHit {
 class DropletMesh {
  public:
   /// Meshes `grid` (a level set, world metres) and builds the Embree scene. `glass_face_z` is
-  /// the face the drops sit on (0 near side, -thickness far side).
-  DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z);
+  /// the face the drops sit on (0 near side, -thickness far side). `adaptivity` (0-1) lets
+  /// volumeToMesh merge flat regions into larger polygons; the smooth normals come from the level
+  /// set either way, so refraction hardly changes while the mesh shrinks several times.
+  DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, double adaptivity = 0.3);
   ~DropletMesh();
   DropletMesh(const DropletMesh&) = delete;
   DropletMesh& operator=(const DropletMesh&) = delete;
