@@ -88,11 +88,15 @@ int run(int argc, char** argv) {
       "--version", [] { return version_text(); },
       "Print the version of rivulet "
       "and of the libraries it links");
+  // trigger_on_parse: the common options take effect when they are read, so that they also hold
+  // for the command's callback when given after the command's name (`rivulet sim ... -q`).
   app.add_flag("-v,--verbose", common.verbosity, "More messages (repeat for more)");
-  app.add_flag("-q,--quiet", common.quiet, "No progress and no summary");
+  app.add_flag("-q,--quiet", common.quiet, "No progress and no summary")->trigger_on_parse();
   app.add_option("--threads", common.threads, "Worker threads (0: all cores)")
-      ->check(CLI::Range(0, 4096).description("0..4096"));
-  app.add_option("--json", common.json_path, "Write a machine-readable summary to FILE");
+      ->check(CLI::Range(0, 4096).description("0..4096"))
+      ->trigger_on_parse();
+  app.add_option("--json", common.json_path, "Write a machine-readable summary to FILE")
+      ->trigger_on_parse();
 
   auto& commands = registered_commands();
   std::sort(commands.begin(), commands.end(),

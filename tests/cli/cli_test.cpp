@@ -118,6 +118,23 @@ TEST(Cli, MisspeltCommandIsSuggested) {
       << r.output;
 }
 
+TEST(Cli, CommonOptionsWorkAfterTheCommandName) {
+  if (run(rivulet("--help")).output.find("\n  sim ") == std::string::npos) {
+    GTEST_SKIP() << "no sim command in this build yet";
+  }
+  rivulet::test::TempDir dir("cli-common");
+  const std::string sim = "cd '" + dir.path().string() +
+                          "' && : > c.yaml && rivulet sim --config c.yaml --frames 1 --aov "
+                          "o.####.exr";
+  const ShellResult loud = run(sim);
+  ASSERT_EQ(loud.status, 0) << loud.output;
+  EXPECT_NE(loud.output.find("frame 1/1"), std::string::npos) << loud.output;
+  const ShellResult quiet = run(sim + " -q --json s.json");
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "s.json"));
+}
+
 TEST(Cli, BadThreadsValueFails) {
   const ShellResult r = run(rivulet("--threads -3"));
   EXPECT_NE(r.status, 0);

@@ -134,7 +134,11 @@ TEST(ConfigExtends, MissingPresetSuggestsNearest) {
 }
 
 TEST(ConfigLoad, MissingFileIsAnError) {
-  EXPECT_THROW(Config::load_file("/nonexistent/rivulet/x.yaml", {}), ConfigError);
+  EXPECT_EQ(what_of([] { Config::load_file("/nonexistent/rivulet/x.yaml", {}); }),
+            "cannot read config file '/nonexistent/rivulet/x.yaml'");
+  TempDir dir;
+  EXPECT_EQ(what_of([&] { Config::load_file(dir.str(), {}); }),
+            "cannot read config file '" + dir.str() + "': it is a folder");
 }
 
 TEST(ConfigLoad, PresetDirsFromEnvironmentComeFirst) {

@@ -89,6 +89,10 @@ void merge_maps(YAML::Node dst, const YAML::Node& src, const std::string& prefix
 }
 
 std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw ConfigError(fmt::format("cannot read config file '{}': it is a folder", path));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(fmt::format("cannot read config file '{}'", path));
   std::ostringstream text;
