@@ -48,6 +48,7 @@ TEST(FileInfo, RefusesMissingFoldersAndForeignFilesNamingThem) {
       std::string::npos);
   const std::string folder = fs::temp_directory_path().string();
   EXPECT_NE(error_of(folder).find("is a folder"), std::string::npos);
+  EXPECT_NE(error_of("/dev/null").find("'/dev/null' is not a regular file"), std::string::npos);
   const fs::path text = write_bytes("notes.txt", "hello world\n");
   const std::string message = error_of(text.string());
   fs::remove(text);

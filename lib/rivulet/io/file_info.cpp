@@ -133,6 +133,10 @@ FileKind sniff_file_kind(const std::string& path) {
   if (fs::is_directory(status)) {
     throw IoError(fmt::format("'{}' is a folder, not an image, volume or config", path));
   }
+  // A FIFO or device would block or never end: only regular files are read.
+  if (!fs::is_regular_file(status)) {
+    throw IoError(fmt::format("'{}' is not a regular file (a pipe, socket or device)", path));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(fmt::format("cannot open '{}' for reading", path));
   std::array<unsigned char, 8> magic{};
