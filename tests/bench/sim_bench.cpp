@@ -72,6 +72,11 @@ void BM_SimResting(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SimIssueScene)->Arg(10000)->Arg(50000)->Arg(100000)->Arg(200000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimIssueScene)
+    ->Arg(10000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimResting)->Arg(10000)->Arg(100000)->Arg(200000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

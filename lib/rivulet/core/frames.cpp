@@ -169,8 +169,8 @@ std::vector<int> FramePattern::frames_on_disk() const {
         name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
     std::size_t pos = 0;
     long long frame = 0;
-    if (!read_int(number, pos, frame) || pos != number.size() ||
-        frame < -1'000'000'000 || frame > 1'000'000'000) {
+    if (!read_int(number, pos, frame) || pos != number.size() || frame < -1'000'000'000 ||
+        frame > 1'000'000'000) {
       continue;
     }
     // Only names this pattern would write: 0001 for ####, but not 1 or 00001.
