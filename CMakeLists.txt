@@ -17,7 +17,10 @@ endif()
 
 find_program(RIVULET_CCACHE ccache)
 if(RIVULET_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${RIVULET_CCACHE}")
+  # Paths relative to the source tree and no working directory in the hash, so that every clone
+  # of the project (a CI checkout, a worktree) shares one compiler cache.
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
+                                  CCACHE_NOHASHDIR=1 "${RIVULET_CCACHE}")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -5,4 +5,10 @@ target_compile_options(rivulet_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
                        -Wnon-virtual-dtor -Wno-deprecated-declarations)
 if(RIVULET_WERROR)
   target_compile_options(rivulet_warnings INTERFACE -Werror)
+  if(RIVULET_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's -Wmaybe-uninitialized gives false positives under -fsanitize=address (GCC's manual
+    # says so); GCC 12 reports one inside libstdc++'s <regex>. It stays a warning there and an
+    # error in the normal build.
+    target_compile_options(rivulet_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
