@@ -120,14 +120,27 @@ TEST(SimAov, TwoDropsWithRimsAFifthOfARadiusApartAreOneShape) {
 TEST(SimAov, UnwritableFolderIsReportedBeforeTheSimulationStarts) {
   const TempDir dir("sim-aov-unwritable");
   write_config(dir.path() / "c.yaml", "far", 0.1, 0.1, {{0.05, 0.05, 1.0}});
+  std::ofstream(dir.path() / "blocked") << "a file where a folder should be";
   const ShellResult r = run_shell(
       "rivulet sim --config c.yaml --frames 1-100000 --points p.####.csv "
-      "--aov missing/a.####.exr -q",
+      "--aov blocked/a.####.exr -q",
       dir.path());
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.output, HasSubstr("rivulet ERROR: --aov: cannot write 'missing/a.0001.exr'"));
-  EXPECT_THAT(r.output, HasSubstr("folder 'missing' does not exist"));
+  EXPECT_THAT(r.output, HasSubstr("rivulet ERROR: --aov: cannot write 'blocked/a.0001.exr'"));
+  EXPECT_THAT(r.output, HasSubstr("cannot create folder 'blocked'"));
   EXPECT_FALSE(fs::exists(dir.path() / "p.0001.csv"));  // no frame was simulated
+}
+
+TEST(SimAov, MissingOutputFoldersAreMade) {
+  const TempDir dir("sim-aov-mkdir");
+  write_config(dir.path() / "c.yaml", "far", 0.1, 0.1, {{0.05, 0.05, 1.0}});
+  const ShellResult r = run_shell(
+      "rivulet sim --config c.yaml --frames 1-2 --aov shot/aov/a.####.exr "
+      "--resolution 32x32 -q",
+      dir.path());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "shot/aov/a.0001.exr"));
+  EXPECT_TRUE(fs::is_regular_file(dir.path() / "shot/aov/a.0002.exr"));
 }
 
 TEST(SimAov, NoClobberRefusesExistingFramesBeforeStarting) {

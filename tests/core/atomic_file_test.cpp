@@ -120,16 +120,38 @@ TEST_F(AtomicFileTest, UncommittedTemporaryIsRemoved) {
   EXPECT_TRUE(names().empty());
 }
 
-TEST_F(AtomicFileTest, CheckWritableNamesAMissingFolder) {
+TEST_F(AtomicFileTest, AtomicFileNamesAMissingFolder) {
   const std::string missing = (dir_ / "no-such-folder").string();
   try {
-    check_writable(missing + "/out.exr");
+    AtomicFile file(missing + "/out.exr");
     FAIL() << "no error";
   } catch (const IoError& e) {
     EXPECT_EQ(std::string(e.what()),
               "cannot write '" + missing + "/out.exr': folder '" + missing + "' does not exist");
   }
-  EXPECT_THROW(AtomicFile(missing + "/out.exr"), IoError);
+}
+
+TEST_F(AtomicFileTest, CheckWritableMakesMissingFoldersAndLeavesThemEmpty) {
+  const fs::path nested = dir_ / "shot" / "aov";
+  check_writable((nested / "out.0001.exr").string());
+  EXPECT_TRUE(fs::is_directory(nested));
+  EXPECT_TRUE(fs::is_empty(nested));
+}
+
+TEST_F(AtomicFileTest, CheckWritableNamesAFolderThatCannotBeMade) {
+  const fs::path file = dir_ / "plain-file";
+  std::ofstream(file) << "x";
+  const std::string out = (file / "sub" / "out.exr").string();
+  try {
+    check_writable(out);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cannot write '" + out + "': cannot create folder '" +
+                                              (file / "sub").string() + "': ",
+                                          0),
+              0u)
+        << e.what();
+  }
 }
 
 TEST_F(AtomicFileTest, CheckWritableLeavesNothingBehind) {

@@ -256,11 +256,7 @@ CompPlan plan_comp_job(const CompJob& job) {
       throw IoError(fmt::format("output '{}' exists and --no-clobber is given", o));
     }
   }
-  // The output folder is made, as farm jobs expect of a renderer.
-  const fs::path out_dir = fs::path(out.expand(plan.frames.front())).parent_path();
-  std::error_code ec;
-  if (!out_dir.empty()) fs::create_directories(out_dir, ec);
-  core::check_writable(out.expand(plan.frames.front()));
+  core::check_writable(out.expand(plan.frames.front()));  // makes the output folder
   return plan;
 }
 

@@ -89,6 +89,15 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
 }
 
 void check_writable(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !fs::is_directory(folder, ec)) {
+    fs::create_directories(folder, ec);
+    if (ec) {
+      throw IoError(fmt::format("cannot write '{}': cannot create folder '{}': {}", path,
+                                folder.string(), ec.message()));
+    }
+  }
   AtomicFile probe(path);
   std::FILE* f = std::fopen(probe.temp_path().c_str(), "wb");
   if (!f) throw IoError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));

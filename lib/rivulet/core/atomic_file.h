@@ -35,8 +35,9 @@ class AtomicFile {
 /// Writes `contents` to `path` atomically.
 void write_file_atomically(const std::string& path, std::string_view contents);
 
-/// Throws IoError naming `path` if a file could not be created there (missing folder, no
-/// permission), without leaving anything behind. Used to check outputs before long work.
+/// Makes the folders of an output path that do not exist yet (as a renderer does for its output
+/// folders), then throws IoError naming `path` if a file could not be created there (a folder that
+/// cannot be made, no permission), leaving no file behind. Used to check outputs before long work.
 void check_writable(const std::string& path);
 
 }  // namespace rivulet::core
