@@ -76,5 +76,72 @@ TEST(Merge, RestingPairsAreNotChecked) {
   EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), 0u);
 }
 
+// The grid hash finds exactly the groups an all-pairs search (the thesis's O(N^2) loop) finds,
+// on a few thousand scattered drops of mixed sizes, some active, some resting, some dead.
+TEST(Merge, GridAgreesWithAllPairsOnScatteredDrops) {
+  const std::size_t n = 3000;
+  std::vector<Droplet> drops;
+  std::vector<double> radius;
+  std::vector<std::uint8_t> active, alive;
+  std::uint64_t state = 12345;
+  auto uniform = [&] {  // a small LCG: any fixed sequence will do
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    drops.push_back(drop(i + 1, 0.2 * uniform(), 0.1 * uniform(), 0.5 + 9 * uniform(), 0, 0));
+    radius.push_back(0.4e-3 + 1.6e-3 * uniform());
+    active.push_back(uniform() < 0.3);
+    alive.push_back(uniform() < 0.95);
+  }
+  // Reference: components of the overlap graph over pairs with an active member.
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto root_of = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!alive[i] || !alive[j] || (!active[i] && !active[j])) continue;
+      const double dx = drops[i].x_m - drops[j].x_m, dy = drops[i].y_m - drops[j].y_m;
+      const double reach = radius[i] + radius[j];
+      if (dx * dx + dy * dy < reach * reach) parent[root_of(j)] = root_of(i);
+    }
+  }
+  std::vector<double> group_volume(n, 0.0);
+  std::vector<std::size_t> group_size(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!alive[i]) continue;
+    group_volume[root_of(i)] += drops[i].volume_m3;
+    ++group_size[root_of(i)];
+  }
+  std::size_t expected_merged = 0, groups = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (group_size[i] > 0) expected_merged += group_size[i] - 1, ++groups;
+  }
+  ASSERT_GT(expected_merged, 50u);  // the scene does merge
+
+  const std::vector<Droplet> before = drops;
+  const std::vector<std::uint8_t> alive_before = alive;
+  MergeGrid grid;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.2, 0.1), expected_merged);
+  std::size_t survivors = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!alive[i]) continue;
+    ++survivors;
+    const std::size_t r = root_of(i);
+    EXPECT_NEAR(drops[i].volume_m3, group_volume[r], 1e-18) << "drop " << i;
+    // the survivor is the group's largest member
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j != i && alive_before[j] && before[j].volume_m3 > before[i].volume_m3 &&
+          root_of(j) == r) {
+        ADD_FAILURE() << "drop " << i << " survived but " << j << " is larger";
+      }
+    }
+  }
+  EXPECT_EQ(survivors, groups);
+}
+
 }  // namespace
 }  // namespace rivulet::sim
