@@ -166,7 +166,12 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--fit", o->fit, "Fit a pane of another aspect: width | height | stretch")
       ->check(CLI::IsMember({"width", "height", "stretch"}));
-  cmd->add_option("--corner-pin", job.corner_pin, "Corner pin file (not supported yet)");
+  cmd->add_option("--corner-pin", job.corner_pin,
+                  "Tracked window: per frame, corners BL BR TR TL in pixels (docs/comp.md)");
+  cmd->add_option("--env", job.env,
+                  "Lat-long image the water reflects (default: uniform dark grey)");
+  cmd->add_option("--env-colorspace", job.env_colorspace,
+                  "Colour space of --env (default: the working space)");
   cmd->add_option("--drops-side", o->drops_side,
                   "far | near; must match the AOVs (rivulet/dropsSide)")
       ->check(CLI::IsMember({"far", "near"}));

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -215,6 +216,86 @@ TEST_F(CompJobTest, DropsGrowTheDataWindowAndStayFinite) {
   for (const auto& plane : o.planes) {
     for (float v : plane) ASSERT_TRUE(std::isfinite(v));
   }
+}
+
+// The value of channel `name` at absolute pixel (x, y), or NaN outside the data window.
+float value_at(const Channels& c, const std::string& name, int x, int y) {
+  const auto i = std::find(c.names.begin(), c.names.end(), name) - c.names.begin();
+  if (static_cast<std::size_t>(i) >= c.names.size() || x < c.data.min.x || y < c.data.min.y ||
+      x > c.data.max.x || y > c.data.max.y) {
+    return std::nanf("");
+  }
+  const int w = c.data.max.x - c.data.min.x + 1;
+  return c.planes[static_cast<std::size_t>(i)]
+                 [static_cast<std::size_t>(y - c.data.min.y) * w + (x - c.data.min.x)];
+}
+
+TEST_F(CompJobTest, FullFrameCornerPinGivesTheSameComp) {
+  write_plates(path("plate.####.exr"), 1, 2);
+  write_aovs(path("a.####.exr"), 1, 2);
+  CompJob plain = job(path("a.####.exr"), path("plain/o.####.exr"), "2");
+  plain.out_half = false;
+  run_comp_job(plain);
+  std::ofstream(path("pin.txt")) << "frame blx bly brx bry trx try tlx tly\n"
+                                 << "1 0 0 320 0 320 160 0 160\n2 0 0 320 0 320 160 0 160\n";
+  CompJob pinned = plain;
+  pinned.out = path("pinned/o.####.exr");
+  pinned.corner_pin = path("pin.txt");
+  run_comp_job(pinned);
+  const Channels a = read_all(path("plain/o.0002.exr")), b = read_all(path("pinned/o.0002.exr"));
+  ASSERT_EQ(a.names, b.names);
+  ASSERT_EQ(a.data, b.data);
+  for (std::size_t i = 0; i < a.planes.size(); ++i) {
+    for (std::size_t k = 0; k < a.planes[i].size(); ++k) {
+      ASSERT_NEAR(a.planes[i][k], b.planes[i][k], 1e-4) << a.names[i] << " at " << k;
+    }
+  }
+}
+
+TEST_F(CompJobTest, CornerPinPutsTheRefractionWhereTheHomographySays) {
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  CompJob plain = job(path("a.####.exr"), path("plain/o.####.exr"), "1");
+  plain.out_half = false;
+  plain.trails = {1, 0.07};
+  run_comp_job(plain);
+  // The pane on the bottom-left third of the frame (Nuke corners, y up): plate pixel (x, y) is
+  // pane-frame pixel (3x + 1, 3y + 1 - 2 * 160) centre for centre, and a pane-frame landing point
+  // (sx, sy) lands on the plate at (sx / 3, sy / 3 + 2 * 160 / 3): s' = s / 3, t' = t / 3.
+  std::ofstream(path("pin.txt")) << "1 0 0 " << kW / 3.0 << " 0 " << kW / 3.0 << " " << kH / 3.0
+                                 << " 0 " << kH / 3.0 << "\n";
+  CompJob pinned = plain;
+  pinned.out = path("pinned/o.####.exr");
+  pinned.corner_pin = path("pin.txt");
+  run_comp_job(pinned);
+  const Channels a = read_all(path("plain/o.0001.exr")), b = read_all(path("pinned/o.0001.exr"));
+  long compared = 0;
+  for (int y = 2 * kH / 3; y < kH; ++y) {
+    for (int x = 0; x < kW / 3; ++x) {
+      const int vx = 3 * x + 1, vy = 3 * y + 1 - 2 * kH;
+      // The same coverage at the same pane point: the STMap is written where it is >= 0.5.
+      if (!(value_at(a, "drops.A", vx, vy) >= 0.5f)) continue;
+      const float s = value_at(a, "stmap.R", vx, vy), t = value_at(a, "stmap.G", vx, vy);
+      if (s < 0) continue;  // the dark rim
+      ASSERT_NEAR(value_at(b, "stmap.R", x, y), s / 3, 1e-4) << x << "," << y;
+      ASSERT_NEAR(value_at(b, "stmap.G", x, y), t / 3, 1e-4) << x << "," << y;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 4);  // the drops are a few pane-frame pixels across: every 3rd one
+  // Outside the pinned window the plate is untouched.
+  EXPECT_FLOAT_EQ(value_at(b, "drops.A", kW / 2, kH / 4), 0.0f);
+}
+
+TEST_F(CompJobTest, CornerPinMissingFrameIsNamedBeforeRendering) {
+  write_plates(path("plate.####.exr"), 1, 3);
+  write_aovs(path("a.####.exr"), 1, 3);
+  std::ofstream(path("pin.txt")) << "1 0 0 320 0 320 160 0 160\n3 0 0 320 0 320 160 0 160\n";
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1-3");
+  j.corner_pin = path("pin.txt");
+  EXPECT_THAT([&] { plan_comp_job(j); },
+              ::testing::ThrowsMessage<FrameError>(::testing::AllOf(
+                  ::testing::HasSubstr(path("pin.txt")), ::testing::HasSubstr("frame 2"))));
 }
 
 TEST_F(CompJobTest, FrameRangeMismatchNamesBoth) {

@@ -8,6 +8,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "comp_fixtures.h"
+#include "rivulet/comp/optics.h"
 #include "rivulet/comp/refract_optics.h"
 
 namespace rivulet::comp {
@@ -80,6 +81,33 @@ TEST(Compositor, RimsAreDarkAndLayersCarryCoverage) {
     EXPECT_NEAR(d[0] + (1 - d[3]) * p[0], r.beauty.pixel(x, 100)[0], 1e-6) << x;
   }
   EXPECT_GT(r.wet_pixels, 1000);
+}
+
+TEST(Compositor, UniformEnvironmentAddsFresnelAtNormalIncidence) {
+  // A flat film of water 1 mm thick on the far face under the frame's centre: the camera ray
+  // meets it square on, so the environment E comes back with R0 = ((n1 - n2) / (n1 + n2))^2.
+  Frame dark;
+  for (int j = 90; j < 110; ++j) {
+    for (int i = 190; i < 210; ++i) {
+      WaterTexel t;
+      t.coverage = 1;
+      t.thickness_m = 1e-3f;
+      t.nx = t.ny = 0;
+      t.nz = -1;
+      dark.water.set(i, j, t);
+    }
+  }
+  dark.look.environment = std::make_shared<const EnvironmentMap>(std::array<float, 3>{0, 0, 0});
+  Frame lit = dark;
+  const float e = 2.0f;
+  lit.look.environment = std::make_shared<const EnvironmentMap>(std::array<float, 3>{e, e, e});
+  const CompResult a = dark.run(), b = lit.run();
+  const double r0 = std::pow((kIorWater - kIorAir) / (kIorWater + kIorAir), 2);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(b.beauty.pixel(200, 100)[k] - a.beauty.pixel(200, 100)[k], r0 * e, 1e-5) << k;
+  }
+  // Where the glass is dry the environment adds nothing.
+  EXPECT_EQ(b.beauty.pixel(100, 100)[0], a.beauty.pixel(100, 100)[0]);
 }
 
 TEST(Compositor, NoNaNOrInfFromDegenerateWater) {

@@ -21,6 +21,7 @@
 #include "rivulet/comp/comp_exr_writer.h"
 #include "rivulet/comp/droplet_mesh.h"
 #include "rivulet/comp/droplets_vdb.h"
+#include "rivulet/comp/pinned_optics.h"
 #include "rivulet/comp/raytrace_optics.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
@@ -176,14 +177,14 @@ CompPlan plan_comp_job(const CompJob& job) {
   if (job.mode == CompMode::raytrace && job.vdb.empty()) {
     throw UsageError("--mode raytrace needs --vdb (the droplets level sets of the sim)");
   }
-  if (!job.corner_pin.empty()) {
-    throw UsageError(
-        fmt::format("--corner-pin '{}': corner pins are not supported yet; use "
-                    "--fit width|height|stretch",
-                    job.corner_pin));
+  if (!job.corner_pin.empty() && job.fit != FitMode::none) {
+    throw UsageError("--corner-pin and --fit both place the pane: give one of them");
   }
   if (!job.out_color.display.empty() && job.out_color.view.empty()) {
     throw UsageError("--display needs --view");
+  }
+  if (!job.env.empty() && !fs::exists(job.env)) {
+    throw IoError(fmt::format("--env '{}' does not exist", job.env));
   }
   const auto plate = core::FramePattern::parse(job.plate);
   const auto aov = core::FramePattern::parse(job.aov);
@@ -224,6 +225,10 @@ CompPlan plan_comp_job(const CompJob& job) {
         job.plate, plate.has_token() ? describe_frames(plan.plate_frames) : "(a still)", job.aov,
         describe_frames(plan.aov_frames), asked, describe_frames(plan.frames),
         describe_frames(bad_plate), describe_frames(bad_aov)));
+  }
+  if (!job.corner_pin.empty()) {
+    plan.corner_pin = std::make_shared<const CornerPinTrack>(CornerPinTrack::read(job.corner_pin));
+    for (int f : plan.frames) plan.corner_pin->corners(f);  // every frame pinned
   }
   for (int f : plan.frames) {
     for (int h : trail_frames(f, job.trails, plan.aov_frames)) {
@@ -272,6 +277,14 @@ std::vector<CompFrameReport> run_comp_job(
     colors.require_display_view(target.display, target.view);
   } else {
     colors.require_colorspace(target.colorspace);
+  }
+  LookSettings look_base = job.look;
+  if (!job.env.empty()) {
+    const std::string env_space = job.env_colorspace.empty() ? working : job.env_colorspace;
+    colors.require_colorspace(env_space);
+    io::Plate env = io::read_plate(job.env);
+    convert_premultiplied(env, false, colors, env_space, ColorTarget{working, "", ""});
+    look_base.environment = std::make_shared<const EnvironmentMap>(env);
   }
   io::PlateSequenceOptions plate_options;
   plate_options.read.selection.layer = job.plate_layer;
@@ -333,8 +346,16 @@ std::vector<CompFrameReport> run_comp_job(
       glass.thickness_m = header.glass_thickness_m;
       glass.side = header.drops_side;
       const io::PixelBox& disp = plate.display_window;
-      const PaneGeometry geometry(static_cast<int>(disp.width()), static_cast<int>(disp.height()),
-                                  glass, camera_for(job, plate), job.fit);
+      // With a corner pin the drops are traced in a frame the pane fills, as wide as the plate.
+      std::optional<Homography> pin;
+      int frame_w = static_cast<int>(disp.width()), frame_h = static_cast<int>(disp.height());
+      if (plan.corner_pin) {
+        frame_h = std::max(
+            1, static_cast<int>(std::lround(frame_w * glass.pane_height_m / glass.pane_width_m)));
+        pin = plan.corner_pin->homography(frame, frame_w, frame_h, disp.height());
+      }
+      const PaneGeometry geometry(frame_w, frame_h, glass, camera_for(job, plate),
+                                  pin ? FitMode::stretch : job.fit);
 
       OpticsSettings optics = job.optics;
       optics.plate_distance_m = job.plate_distance_m;
@@ -359,10 +380,13 @@ std::vector<CompFrameReport> run_comp_job(
       } else {
         drop_optics = make_drop_optics(job.mode, context);
       }
+      std::unique_ptr<PinnedOptics> pinned;
+      if (pin) pinned = std::make_unique<PinnedOptics>(*drop_optics, *pin);
       report.optics_s = seconds_since(clock);
-      LookSettings look = job.look;
+      LookSettings look = look_base;
       look.focus_m = geometry.camera().focus_m.value_or(job.plate_distance_m);
-      CompResult result = composite_frame(plate, water, geometry, *drop_optics, look, job.layers);
+      CompResult result = composite_frame(plate, water, geometry, pinned ? *pinned : *drop_optics,
+                                          look, job.layers, pin ? &*pin : nullptr);
       report.wet_pixels = result.wet_pixels;
       report.coc_px = result.coc_px;
       report.shade_s = seconds_since(clock);

@@ -6,11 +6,13 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "rivulet/comp/compositor.h"
+#include "rivulet/comp/corner_pin.h"
 #include "rivulet/comp/drop_optics.h"
 #include "rivulet/comp/pane_geometry.h"
 #include "rivulet/comp/premultiplied_color.h"
@@ -32,11 +34,13 @@ struct CompJob {
   CompMode mode = CompMode::refract;
   std::optional<double> focal_mm, filmback_mm, fstop, focus_m;
   FitMode fit = FitMode::none;
-  std::string corner_pin;
+  std::string corner_pin;  ///< file of four corners per frame (corner_pin.h); empty: none
   std::optional<std::string> drops_side;     ///< must match the AOV header when given
   std::optional<double> glass_thickness_mm;  ///< must match the AOV header when given
   double plate_distance_m = 10.0;
-  std::string plate_depth;  ///< channel of the plate with depth (metres)
+  std::string plate_depth;     ///< channel of the plate with depth (metres)
+  std::string env;             ///< lat-long image the water reflects (`--env`); empty: uniform
+  std::string env_colorspace;  ///< its colour space; empty: the working space
   TrailOptions trails{12, 0.07};
   LookSettings look;
   OpticsSettings optics;
@@ -62,8 +66,9 @@ struct CompFrameReport {
 /// Everything checked and resolved before the first frame.
 struct CompPlan {
   std::vector<int> frames;
-  std::vector<int> aov_frames;    ///< on disk
-  std::vector<int> plate_frames;  ///< on disk (empty for a still)
+  std::vector<int> aov_frames;                       ///< on disk
+  std::vector<int> plate_frames;                     ///< on disk (empty for a still)
+  std::shared_ptr<const CornerPinTrack> corner_pin;  ///< when --corner-pin is given
 };
 
 /// Checks the job (names, frame ranges, missing frames, outputs) without rendering. Throws the

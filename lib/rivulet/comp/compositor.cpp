@@ -71,7 +71,7 @@ std::array<float, 4> plate_mean(const io::Plate& plate) {
 }  // namespace
 
 io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
-                        const io::PixelBox& display, double margin_px) {
+                        const io::PixelBox& display, double margin_px, const Homography* pin) {
   const TexelBox box = tbb::parallel_reduce(
       tbb::blocked_range<int>(0, water.height()), TexelBox{},
       [&](const tbb::blocked_range<int>& r, TexelBox b) {
@@ -89,26 +89,40 @@ io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
   if (box.i1 < 0) return {};
   const double tw = water.pane_width_m() / water.width();
   const double th = water.pane_height_m() / water.height();
-  const Vec2 tl = geometry.pane_to_pixel(box.i0 * tw, water.pane_height_m() - box.j0 * th);
-  const Vec2 br =
-      geometry.pane_to_pixel((box.i1 + 1) * tw, water.pane_height_m() - (box.j1 + 1) * th);
-  io::PixelBox w{static_cast<int>(std::floor(std::min(tl.x, br.x) - margin_px)) + display.min_x,
-                 static_cast<int>(std::floor(std::min(tl.y, br.y) - margin_px)) + display.min_y,
-                 static_cast<int>(std::ceil(std::max(tl.x, br.x) + margin_px)) + display.min_x,
-                 static_cast<int>(std::ceil(std::max(tl.y, br.y) + margin_px)) + display.min_y};
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (int corner = 0; corner < 4; ++corner) {
+    const int i = corner % 2 ? box.i1 + 1 : box.i0, j = corner / 2 ? box.j1 + 1 : box.j0;
+    Vec2 p = geometry.pane_to_pixel(i * tw, water.pane_height_m() - j * th);
+    if (pin) p = pin->apply(p);
+    x0 = std::min(x0, p.x);
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
+  }
+  const double limit = 1e7;  // a pin seen nearly edge-on: the whole frame
+  x0 = std::max(x0 - margin_px, -limit);
+  y0 = std::max(y0 - margin_px, -limit);
+  x1 = std::min(x1 + margin_px, limit);
+  y1 = std::min(y1 + margin_px, limit);
+  io::PixelBox w{static_cast<int>(std::floor(x0)) + display.min_x,
+                 static_cast<int>(std::floor(y0)) + display.min_y,
+                 static_cast<int>(std::ceil(x1)) + display.min_x,
+                 static_cast<int>(std::ceil(y1)) + display.min_y};
   return intersected(w, display);
 }
 
 CompResult composite_frame(const io::Plate& plate, const WaterField& water,
                            const PaneGeometry& geometry, const DropOptics& optics,
-                           const LookSettings& look, const LayerSet& layers) {
+                           const LookSettings& look, const LayerSet& layers,
+                           const Homography* pin) {
   CompResult result;
   const io::PixelBox& disp = plate.display_window;
   double coc = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
   if (coc < 1.0) coc = 0.0;
   result.coc_px = coc;
   const double margin = glass_shift_px(geometry) + 2.0 + coc;
-  const io::PixelBox wet = wet_window(water, geometry, disp, margin);
+  const io::PixelBox wet = wet_window(water, geometry, disp, margin, pin);
+  const Homography to_virtual = pin ? pin->inverse() : Homography();
   const bool fog = look.fog > 0;
   io::PixelBox out_win = united(plate.data_window, wet);
   if (fog) out_win = united(out_win, disp);
@@ -127,7 +141,6 @@ CompResult composite_frame(const io::Plate& plate, const WaterField& water,
   if (!shade_win.empty()) mip = std::make_unique<MipPyramid>(plate);
   if (fog) mean = plate_mean(plate);
   const double fog_blur_px = box_width(disp) / 48.0;
-  const float env[3] = {look.environment_rgb[0], look.environment_rgb[1], look.environment_rgb[2]};
   const double inv_w = 1.0 / box_width(disp), inv_h = 1.0 / box_height(disp);
   std::atomic<long> wet_pixels{0};
 
@@ -187,7 +200,8 @@ CompResult composite_frame(const io::Plate& plate, const WaterField& water,
         std::array<float, 4> bg{base[0], base[1], base[2], base[3]};
         Vec2 film_px(px, py);
         if (w.wetness > 0 && (look.film_blur_px > 0 || look.film_distort_px > 0)) {
-          const Vec2 pane = geometry.pixel_to_pane(px, py);
+          const Vec2 v = to_virtual.apply(Vec2(px, py));
+          const Vec2 pane = geometry.pixel_to_pane(v.x, v.y);
           const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
           film_px += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
           bg = mip->filtered(film_px.x + disp.min_x, film_px.y + disp.min_y,
@@ -229,12 +243,14 @@ CompResult composite_frame(const io::Plate& plate, const WaterField& water,
         const Rgba seen = s.transmittance > 0 ? mip->filtered(s.sample_px.x + disp.min_x,
                                                               s.sample_px.y + disp.min_y, fp)
                                               : Rgba{0, 0, 0, base[3]};
+        const std::array<float, 3> env_rgb =
+            look.environment ? look.environment->lookup(s.reflected) : look.environment_rgb;
         float c[4];
         for (int k = 0; k < 3; ++k) {
           float tint = 1.0f;
           if (look.tint)
             tint = std::pow((*look.tint)[static_cast<std::size_t>(k)], s.thickness_m * 1e3f);
-          c[k] = finite_or_zero(seen[k] * s.transmittance * tint + s.reflectance * env[k] +
+          c[k] = finite_or_zero(seen[k] * s.transmittance * tint + s.reflectance * env_rgb[k] +
                                 s.highlight * static_cast<float>(look.highlight_intensity));
         }
         c[3] = finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]);

@@ -10,10 +10,13 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "rivulet/comp/drop_optics.h"
+#include "rivulet/comp/environment_map.h"
+#include "rivulet/comp/homography.h"
 #include "rivulet/comp/pane_geometry.h"
 #include "rivulet/comp/pixel_boxes.h"
 #include "rivulet/comp/water_field.h"
@@ -26,9 +29,10 @@ struct LookSettings {
   double film_blur_px = 6;                   ///< blur of fully wet film
   double film_distort_px = 2;                ///< ripple of fully wet film
   std::array<float, 3> environment_rgb{0.03f, 0.03f, 0.03f};  ///< what the water reflects
-  double highlight_intensity = 4;                             ///< light seen in specular highlights
-  double focus_m = 10;                                        ///< focus distance for defocus
-  bool defocus = true;  ///< blur drops by the circle of confusion
+  std::shared_ptr<const EnvironmentMap> environment;  ///< `--env`; environment_rgb when empty
+  double highlight_intensity = 4;                     ///< light seen in specular highlights
+  double focus_m = 10;                                ///< focus distance for defocus
+  bool defocus = true;                                ///< blur drops by the circle of confusion
 };
 
 struct LayerSet {
@@ -47,15 +51,19 @@ struct CompResult {
 };
 
 /// The pixels (absolute coordinates) the water or film can change, for a plate whose display
-/// window is `display`: empty for a dry pane.
+/// window is `display`: empty for a dry pane. With a corner pin, `pin` maps the geometry's
+/// (virtual) pixel coordinates onto the plate's.
 io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
-                        const io::PixelBox& display, double margin_px);
+                        const io::PixelBox& display, double margin_px,
+                        const Homography* pin = nullptr);
 
 /// Composites one frame. `plate` is premultiplied, in the working space. The output data window
 /// holds the plate's data window and every pixel the water touches (all of the display window
-/// with fog).
+/// with fog). With a corner pin, `geometry` is the pane's virtual frame, `pin` maps it onto the
+/// plate and `optics` traces plate pixels (PinnedOptics).
 CompResult composite_frame(const io::Plate& plate, const WaterField& water,
                            const PaneGeometry& geometry, const DropOptics& optics,
-                           const LookSettings& look, const LayerSet& layers);
+                           const LookSettings& look, const LayerSet& layers,
+                           const Homography* pin = nullptr);
 
 }  // namespace rivulet::comp

@@ -41,6 +41,7 @@ DropSample DistortOptics::trace(double px, double py) const {
   const Vec3 view(0, 0, context_.geometry.glass().side == field::DropsFace::Far ? -1.0 : 1.0);
   const double r = fresnel_reflectance(view, n, kIorWater, kIorAir);
   out.reflectance = static_cast<float>(r);
+  out.reflected = reflect(context_.geometry.ray_direction(px, py), n.normalized());
   out.transmittance = static_cast<float>(1.0 - r);
   return out;
 }

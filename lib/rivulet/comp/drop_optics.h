@@ -29,6 +29,7 @@ struct DropSample {
   float reflectance = 0;    ///< Fresnel reflectance of the environment towards the camera
   float highlight = 0;      ///< specular highlight of the light (a multiple of its intensity)
   float thickness_m = 0;    ///< water crossed, for tint absorption
+  Vec3 reflected{0, 0, 1};  ///< direction of the reflected ray towards the camera side (unit)
   WaterTexel water;         ///< the water where the ray crossed the pane (coverage 0: dry)
 };
 
@@ -62,6 +63,26 @@ struct OpticsContext {
     return settings.depth ? settings.depth(px, py) : settings.plate_distance_m;
   }
 };
+
+/// The camera ray through a pixel: the camera, the unit direction, and where it meets the
+/// glass's near face (z = 0).
+struct CameraRay {
+  Vec3 camera, direction, on_near_face;
+};
+CameraRay camera_ray(const PaneGeometry& g, double px, double py);
+
+/// Pixel coordinate where a ray from `p` along `d` meets the scene plane z = z_scene.
+Vec2 scene_hit_px(const PaneGeometry& g, const Vec3& p, const Vec3& d, double z_scene);
+
+/// Phong-like specular highlight of the light along `light` (unit) seen along the mirror
+/// direction `reflected`, weighted by the Fresnel reflectance.
+float specular_highlight(const Vec3& reflected, const Vec3& light, double shininess,
+                         double fresnel);
+
+/// A ray reflected inside water on the far side of the glass, as it leaves the pane towards the
+/// camera: through the parallel faces, water to air (the glass between does not change the
+/// final direction); itself when the faces reflect it totally.
+Vec3 leave_towards_camera(const Vec3& reflected_in_water);
 
 /// The analytic modes (distort, refract). Raytrace is made by make_raytrace_optics
 /// (raytrace_optics.h) because it needs the VDB level set.

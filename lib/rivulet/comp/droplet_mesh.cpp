@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
 #include "rivulet/core/error.h"
@@ -34,19 +33,35 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
   const std::size_t nv = points.size();
   vertices_.resize(nv * 3);
   normals_.resize(nv * 3);
+  // Smooth normals: the gradient of the level set's trilinear interpolant in the voxel cell
+  // holding each point (volumeToMesh puts one point inside each cell it meshes), eight values.
+  const openvdb::math::Transform& xform = grid.transform();
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, nv, 4096),
       [&](const tbb::blocked_range<std::size_t>& range) {
-        openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler>
-            sampler(grid.getConstAccessor(), grid.transform());
+        auto acc = grid.getConstAccessor();
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
           const openvdb::Vec3d p = points[i];
-          openvdb::Vec3d g;
-          for (int a = 0; a < 3; ++a) {
-            openvdb::Vec3d e(0.0);
-            e[a] = voxel;
-            g[a] = sampler.wsSample(p + e) - sampler.wsSample(p - e);
-          }
+          const openvdb::Vec3d q = xform.worldToIndex(p);
+          const openvdb::Coord c0(static_cast<int>(std::floor(q.x())),
+                                  static_cast<int>(std::floor(q.y())),
+                                  static_cast<int>(std::floor(q.z())));
+          const openvdb::Vec3d f = q - c0.asVec3d();
+          double v[2][2][2];
+          for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+              for (int c = 0; c < 2; ++c) v[a][b][c] = acc.getValue(c0.offsetBy(a, b, c));
+          const double fx = f.x(), fy = f.y(), fz = f.z();
+          openvdb::Vec3d g(0.0);
+          for (int b = 0; b < 2; ++b)
+            for (int c = 0; c < 2; ++c)
+              g.x() += (v[1][b][c] - v[0][b][c]) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz);
+          for (int a = 0; a < 2; ++a)
+            for (int c = 0; c < 2; ++c)
+              g.y() += (v[a][1][c] - v[a][0][c]) * (a ? fx : 1 - fx) * (c ? fz : 1 - fz);
+          for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b)
+              g.z() += (v[a][b][1] - v[a][b][0]) * (a ? fx : 1 - fx) * (b ? fy : 1 - fy);
           const double len = g.length();
           if (len > 0) g /= len;
           for (int a = 0; a < 3; ++a) {

@@ -15,17 +15,6 @@ const Vec3 kFaceNormal(0, 0, 1);
 constexpr double kEpsilonM = 1e-7;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec2 scene_hit_px(const PaneGeometry& g, const Vec3& p, const Vec3& d, double z_scene) {
-  return g.project(p + d * ((z_scene - p.z) / d.z));
-}
-
-float highlight(const Vec3& reflected, const Vec3& light, double shininess, double fresnel) {
-  const double c = reflected.dot(light);
-  // Below c^shininess = 1e-6 the highlight is nothing; skip the pow.
-  if (!(c > 0) || (1.0 - c) * shininess > 14.0) return 0.0f;
-  return static_cast<float>(fresnel * std::pow(c, shininess));
-}
-
 // Where a path through the water ends.
 struct PathEnd {
   bool escaped = false;  ///< reached the scene side (else: lost to the camera side / bounces)
@@ -33,6 +22,7 @@ struct PathEnd {
   double throughput = 1;
   double first_reflectance = -1;  ///< Fresnel reflectance at the first air-water surface
   Vec3 first_reflected{0, 0, 0};
+  bool first_in_water = false;  ///< the first reflection happened inside water
   bool crossed_water = false;
 };
 
@@ -56,9 +46,7 @@ DropSample RaytraceOptics::trace(double px, double py) const {
 DropSample RaytraceOptics::trace_far(double px, double py) const {
   const PaneGeometry& g = context_.geometry;
   const double t = g.glass().thickness_m, face = -t;
-  const Vec3 cam = g.camera_position();
-  const Vec3 d0 = g.ray_direction(px, py);
-  const Vec3 p0 = cam + d0 * (cam.z / -d0.z);
+  const auto [cam, d0, p0] = camera_ray(g, px, py);
   const Vec3 d1 = *refract(d0, kFaceNormal, kIorAir, kIorGlass);
   const Vec3 p1 = p0 + d1 * (t / -d1.z);
   const WaterTexel w = context_.water.sample(p1.x, p1.y);
@@ -103,6 +91,7 @@ DropSample RaytraceOptics::trace_far(double px, double py) const {
     if (end.first_reflectance < 0) {
       end.first_reflectance = f;
       end.first_reflected = reflect(dir, n);
+      end.first_in_water = in_water;
     }
     end.crossed_water = true;
     const auto refracted = refract(dir, n, n1, n2);
@@ -120,8 +109,10 @@ DropSample RaytraceOptics::trace_far(double px, double py) const {
   out.thickness_m = w.thickness_m;
   if (end.first_reflectance >= 0) {
     out.reflectance = static_cast<float>(end.first_reflectance);
-    out.highlight =
-        highlight(end.first_reflected, light_, context_.settings.shininess, end.first_reflectance);
+    out.reflected =
+        end.first_in_water ? leave_towards_camera(end.first_reflected) : end.first_reflected;
+    out.highlight = specular_highlight(end.first_reflected, light_, context_.settings.shininess,
+                                       end.first_reflectance);
   }
   if (!end.escaped) {
     out.transmittance = 0;
@@ -138,9 +129,7 @@ DropSample RaytraceOptics::trace_far(double px, double py) const {
 DropSample RaytraceOptics::trace_near(double px, double py) const {
   const PaneGeometry& g = context_.geometry;
   const double t = g.glass().thickness_m;
-  const Vec3 cam = g.camera_position();
-  const Vec3 d0 = g.ray_direction(px, py);
-  const Vec3 p0 = cam + d0 * (cam.z / -d0.z);
+  const auto [cam, d0, p0] = camera_ray(g, px, py);
   const WaterTexel w = context_.water.sample(p0.x, p0.y);
   DropSample out;
   out.sample_px = Vec2(px, py);
@@ -183,7 +172,9 @@ DropSample RaytraceOptics::trace_near(double px, double py) const {
   out.wet = true;
   out.thickness_m = w.thickness_m;
   out.reflectance = static_cast<float>(std::max(0.0, first_r));
-  out.highlight = highlight(first_reflected, light_, context_.settings.shininess, out.reflectance);
+  out.reflected = first_reflected;
+  out.highlight =
+      specular_highlight(first_reflected, light_, context_.settings.shininess, out.reflectance);
   const double n_top = in_water ? kIorWater : kIorAir;
   const auto dg = reached_glass ? refract(dir, kFaceNormal, n_top, kIorGlass) : std::nullopt;
   const auto d2 = dg ? refract(*dg, kFaceNormal, kIorGlass, kIorAir) : std::nullopt;

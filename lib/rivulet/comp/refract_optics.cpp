@@ -12,19 +12,6 @@ namespace {
 
 const Vec3 kFaceNormal(0, 0, 1);
 
-// Pixel coordinate where a ray from `p` along `d` meets the scene plane z = z_scene.
-Vec2 scene_hit_px(const PaneGeometry& g, const Vec3& p, const Vec3& d, double z_scene) {
-  const double s = (z_scene - p.z) / d.z;
-  return g.project(p + d * s);
-}
-
-float highlight(const Vec3& reflected, const Vec3& light, double shininess, double fresnel) {
-  const double c = reflected.dot(light);
-  // Below c^shininess = 1e-6 the highlight is nothing; skip the pow.
-  if (!(c > 0) || (1.0 - c) * shininess > 14.0) return 0.0f;
-  return static_cast<float>(fresnel * std::pow(c, shininess));
-}
-
 }  // namespace
 
 RefractOptics::RefractOptics(const OpticsContext& context)
@@ -40,9 +27,7 @@ DropSample RefractOptics::trace_far(double px, double py) const {
   const double t = g.glass().thickness_m;
   DropSample out;
   out.sample_px = Vec2(px, py);
-  const Vec3 cam = g.camera_position();
-  const Vec3 d0 = g.ray_direction(px, py);
-  const Vec3 p0 = cam + d0 * (cam.z / -d0.z);
+  const auto [cam, d0, p0] = camera_ray(g, px, py);
   const Vec3 d1 = *refract(d0, kFaceNormal, kIorAir, kIorGlass);
   const Vec3 p1 = p0 + d1 * (t / -d1.z);
   const WaterTexel w = context_.water.sample(p1.x, p1.y);
@@ -58,7 +43,8 @@ DropSample RefractOptics::trace_far(double px, double py) const {
                        (1 - r_exit) /
                        (1 - fresnel_reflectance(d1, kFaceNormal, kIorGlass, kIorAir));
   out.reflectance = static_cast<float>(r_exit);
-  out.highlight = highlight(reflect(*dw, n), light_, context_.settings.shininess, r_exit);
+  out.reflected = leave_towards_camera(reflect(*dw, n));
+  out.highlight = specular_highlight(reflect(*dw, n), light_, context_.settings.shininess, r_exit);
   const auto d2 = refract(*dw, n, kIorWater, kIorAir);
   if (!d2 || d2->z >= -1e-6) {
     out.transmittance = 0;
@@ -83,9 +69,7 @@ DropSample RefractOptics::trace_near(double px, double py) const {
   const double t = g.glass().thickness_m;
   DropSample out;
   out.sample_px = Vec2(px, py);
-  const Vec3 cam = g.camera_position();
-  const Vec3 d0 = g.ray_direction(px, py);
-  const Vec3 p0 = cam + d0 * (cam.z / -d0.z);
+  const auto [cam, d0, p0] = camera_ray(g, px, py);
   const WaterTexel w = context_.water.sample(p0.x, p0.y);
   out.water = w;
   if (!(w.coverage > 0)) return out;
@@ -94,7 +78,8 @@ DropSample RefractOptics::trace_near(double px, double py) const {
   const Vec3 n(w.nx, w.ny, w.nz);
   const double r_entry = fresnel_reflectance(d0, n, kIorAir, kIorWater);
   out.reflectance = static_cast<float>(r_entry);
-  out.highlight = highlight(reflect(d0, n), light_, context_.settings.shininess, r_entry);
+  out.reflected = reflect(d0, n);
+  out.highlight = specular_highlight(out.reflected, light_, context_.settings.shininess, r_entry);
   const auto dw = refract(d0, n, kIorAir, kIorWater);
   if (!dw || dw->z >= -1e-6) {
     out.transmittance = 0;
