@@ -2,13 +2,12 @@
 // I/O floor measured by tests/bench/aov_vs_oiiotool.sh (oiiotool writing the same channels,
 // types, compression and pixels). The last file written stays at $RIVULET_BENCH_AOV
 // (default /tmp/rivulet_aov_bench.exr) for that script.
-#include <cmath>
 #include <cstdlib>
-#include <random>
 #include <string>
 
 #include <benchmark/benchmark.h>
 
+#include "drop_scene.h"
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/field/height_field.h"
 #include "rivulet/io/aov_writer.h"
@@ -17,39 +16,11 @@ namespace {
 
 using namespace rivulet;
 
-constexpr double kPaneW = 1.0, kPaneH = 0.5625;  // 16:9, 0.49 mm pixels at 2048x1152
-
-struct Scene {
-  std::vector<sim::Droplet> drops;
-  sim::SurfaceGrid grid{200, 112, kPaneW, kPaneH};
-  field::RasterSpec raster{2048, 1152, kPaneW, kPaneH};
+struct Scene : bench::DropScene {
+  field::RasterSpec raster{2048, 1152, bench::kPaneW, bench::kPaneH};
   field::AovOptions options;
-  io::AovHeader header;
 
-  explicit Scene(int n) {
-    std::mt19937_64 rng(42);
-    std::uniform_real_distribution<double> u(0, 1);
-    drops.resize(n);
-    for (int k = 0; k < n; ++k) {
-      sim::Droplet& d = drops[k];
-      d.id = k + 1;
-      d.x_m = u(rng) * kPaneW;
-      d.y_m = u(rng) * kPaneH;
-      d.volume_m3 = 0.1e-9 * std::pow(200.0, u(rng));  // 0.1 to 20 uL, log-uniform
-      d.contact_angle_rad = (55 + 25 * u(rng)) * 3.14159265358979 / 180;
-      d.moving = u(rng) < 0.2;
-      d.vy_m_s = d.moving ? -0.05 * u(rng) : 0;
-    }
-    for (std::size_t c = 0; c < grid.film_m.size(); ++c) {
-      grid.film_m[c] = u(rng) < 0.3 ? 20e-6 * u(rng) : 0;
-      grid.affinity[c] = 0.5 + 0.5 * u(rng);
-    }
-    header.frame = 1;
-    header.pane_width_m = kPaneW;
-    header.pane_height_m = kPaneH;
-    header.glass_thickness_m = 0.005;
-    header.version = "bench";
-  }
+  explicit Scene(int n) : DropScene(n) {}
   // As the sim does per frame: a new height field, the AOV planes' memory reused.
   void rasterise(field::AovFrame& frame) const {
     const field::HeightField h(drops, &grid);

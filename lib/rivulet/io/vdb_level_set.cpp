@@ -55,58 +55,97 @@ struct Partial {
   openvdb::Vec3SGrid::Ptr velocity;
 };
 
-class ColumnWriter {
+/// The caps field over one tile's 8x8 columns, as the band needs it.
+struct TileColumns {
+  double f[kTileColumns * kTileColumns];     ///< caps field (m)
+  double norm[kTileColumns * kTileColumns];  ///< |(1, grad f)|
+  int drop[kTileColumns * kTileColumns];     ///< dominant drop, -1: column outside the band
+  int n_top = 0;                             ///< highest voxel row any column needs
+};
+
+/// Fills the leaves of one 8x8-column tile directly (one leaf per 8 voxel rows), so each voxel
+/// costs one distance and one store, not a tree descent.
+class TileWriter {
  public:
-  ColumnWriter(const field::HeightField& field, const LevelSetOptions& o)
+  TileWriter(const field::HeightField& field, const LevelSetOptions& o)
       : field_(field),
         voxel_(o.voxel_m),
         band_(o.half_width_voxels * o.voxel_m),
         sign_(o.face == field::DropsFace::Near ? 1 : -1),
+        n_bottom_(static_cast<int>(std::floor(-band_ / voxel_ - 0.5))),
         velocity_(o.velocity) {}
 
   void write_tile(const TileKey& t, Partial& out) const {
+    TileColumns c;
+    if (!sample_tile(t, c)) return;
     auto ls = out.level_set->getAccessor();
     auto vel = out.velocity->getAccessor();
-    for (int dj = 0; dj < kTileColumns; ++dj) {
-      for (int di = 0; di < kTileColumns; ++di) {
-        const int i = t.ti * kTileColumns + di, j = t.tj * kTileColumns + dj;
-        write_column(i, j, ls, vel);
+    const float background = static_cast<float>(band_);
+    // Voxel row n has z' = (n + 1/2) voxel; its index z is n near, -n far (z' grows away from
+    // the glass on both faces). Rows from z' = -band to z' = max(f, 0) + band.
+    const int z_lo = std::min(sign_ * n_bottom_, sign_ * c.n_top);
+    const int z_hi = std::max(sign_ * n_bottom_, sign_ * c.n_top);
+    for (int z0 = floor_div(z_lo, kTileColumns) * kTileColumns; z0 <= z_hi; z0 += kTileColumns) {
+      const openvdb::Coord origin(t.ti * kTileColumns, t.tj * kTileColumns, z0);
+      auto* leaf = ls.touchLeaf(origin);
+      openvdb::Vec3STree::LeafNodeType* vleaf = velocity_ ? vel.touchLeaf(origin) : nullptr;
+      for (int k = 0; k < kTileColumns * kTileColumns; ++k) {
+        if (c.drop[k] < 0) continue;
+        const int di = k % kTileColumns, dj = k / kTileColumns;
+        const int n_hi = top_row(c.f[k]);
+        const sim::Droplet& drop = field_.drops()[static_cast<std::size_t>(c.drop[k])];
+        const openvdb::Vec3s v(static_cast<float>(drop.vx_m_s), static_cast<float>(drop.vy_m_s),
+                               0.f);
+        for (int dz = 0; dz < kTileColumns; ++dz) {
+          const int n = sign_ * (z0 + dz);
+          if (n < n_bottom_ || n > n_hi) continue;
+          const double zp = (n + 0.5) * voxel_;
+          const double d = std::max((zp - c.f[k]) / c.norm[k], -zp);
+          if (d >= band_) continue;
+          const openvdb::Index offset = leaf->coordToOffset(origin.offsetBy(di, dj, dz));
+          if (d <= -band_) {
+            leaf->setValueOff(offset, -background);
+          } else {
+            leaf->setValueOn(offset, static_cast<float>(d));
+            if (vleaf) vleaf->setValueOn(offset, v);
+          }
+        }
       }
     }
   }
 
  private:
-  void write_column(int i, int j, openvdb::FloatGrid::Accessor& ls,
-                    openvdb::Vec3SGrid::Accessor& vel) const {
-    const field::WaterSample s = field_.sample(i * voxel_, j * voxel_);
-    if (s.drop < 0 || !std::isfinite(s.cap_field_m)) return;
-    const double f = s.cap_field_m;
-    const double norm = std::sqrt(1.0 + s.cap_dx * s.cap_dx + s.cap_dy * s.cap_dy);
-    if (-f / norm >= band_) return;  // the whole column is outside the band
-    const sim::Droplet& drop = field_.drops()[static_cast<std::size_t>(s.drop)];
-    const openvdb::Vec3s v(static_cast<float>(drop.vx_m_s), static_cast<float>(drop.vy_m_s), 0.f);
-    // Voxel row n has z' = (n + 1/2) voxel; its index z is n near, -n far (z' grows away from
-    // the glass on both faces). Rows from z' = -band to z' = max(f, 0) + band.
-    const int n0 = static_cast<int>(std::floor(-band_ / voxel_ - 0.5));
-    const int n1 = static_cast<int>(std::ceil((std::max(f, 0.0) + band_) / voxel_ - 0.5));
-    const float background = static_cast<float>(band_);
-    for (int n = n0; n <= n1; ++n) {
-      const double z = (n + 0.5) * voxel_;
-      const double d = std::max((z - f) / norm, -z);
-      if (d >= band_) continue;
-      const openvdb::Coord xyz(i, j, sign_ * n);
-      if (d <= -band_) {
-        ls.setValueOff(xyz, -background);
-      } else {
-        ls.setValueOn(xyz, static_cast<float>(d));
-        if (velocity_) vel.setValueOn(xyz, v);
-      }
+  /// Highest voxel row the band of a column with field f needs.
+  int top_row(double f) const {
+    return static_cast<int>(std::ceil((std::max(f, 0.0) + band_) / voxel_ - 0.5));
+  }
+
+  /// Fills `c` for tile `t`; false when no column of it reaches the band.
+  bool sample_tile(const TileKey& t, TileColumns& c) const {
+    bool any = false;
+    c.n_top = n_bottom_;
+    for (int k = 0; k < kTileColumns * kTileColumns; ++k) {
+      const int i = t.ti * kTileColumns + k % kTileColumns;
+      const int j = t.tj * kTileColumns + k / kTileColumns;
+      field::WaterSample s;
+      field_.sample_caps(i * voxel_, j * voxel_, s);
+      c.drop[k] = -1;
+      if (s.drop < 0 || !std::isfinite(s.cap_field_m)) continue;
+      const double norm = std::sqrt(1.0 + s.cap_dx * s.cap_dx + s.cap_dy * s.cap_dy);
+      if (-s.cap_field_m / norm >= band_) continue;  // the whole column is outside the band
+      c.f[k] = s.cap_field_m;
+      c.norm[k] = norm;
+      c.drop[k] = s.drop;
+      c.n_top = std::max(c.n_top, top_row(s.cap_field_m));
+      any = true;
     }
+    return any;
   }
 
   const field::HeightField& field_;
   double voxel_, band_;
   int sign_;
+  int n_bottom_;
   bool velocity_;
 };
 
@@ -133,7 +172,7 @@ DropletGrids build_droplet_grids(const field::HeightField& field, const LevelSet
   const double band_m = o.half_width_voxels * o.voxel_m;
   const float background = static_cast<float>(band_m);
   const std::vector<TileKey> tiles = touched_tiles(field, o.voxel_m, band_m);
-  const ColumnWriter writer(field, o);
+  const TileWriter writer(field, o);
 
   tbb::enumerable_thread_specific<Partial> partials([&] {
     return Partial{openvdb::FloatGrid::create(background),
@@ -157,6 +196,7 @@ DropletGrids build_droplet_grids(const field::HeightField& field, const LevelSet
   out.droplets->setTransform(transform);
   out.droplets->setName("droplets");
   out.droplets->setGridClass(openvdb::GRID_LEVEL_SET);
+  out.droplets->setSaveFloatAsHalf(true);
   if (o.velocity) {
     openvdb::tools::prune(out.velocity->tree());
     out.velocity->setTransform(transform->copy());
