@@ -55,6 +55,14 @@ struct Partial {
   openvdb::Vec3SGrid::Ptr velocity;
 };
 
+/// Voxel row n has its centre at z' = (n + 1/2) voxel; the lowest row in the band is n_low (-3
+/// for the default band). Rows are indexed so that rows n_low to n_low + 7 fill one leaf (index
+/// z = n - n_low near, n_low - 1 - n far: z grows away from the glass near and towards it far),
+/// which keeps a small drop's band in one or two leaves of 8 rows.
+int lowest_row(const LevelSetOptions& o) {
+  return static_cast<int>(std::floor(-o.half_width_voxels - 0.5)) + 1;
+}
+
 /// The caps field over one tile's 8x8 columns, as the band needs it.
 struct TileColumns {
   double f[kTileColumns * kTileColumns];     ///< caps field (m)
@@ -72,7 +80,7 @@ class TileWriter {
         voxel_(o.voxel_m),
         band_(o.half_width_voxels * o.voxel_m),
         sign_(o.face == field::DropsFace::Near ? 1 : -1),
-        n_bottom_(static_cast<int>(std::floor(-band_ / voxel_ - 0.5))),
+        n_low_(lowest_row(o)),
         velocity_(o.velocity) {}
 
   void write_tile(const TileKey& t, Partial& out) const {
@@ -81,28 +89,24 @@ class TileWriter {
     auto ls = out.level_set->getAccessor();
     auto vel = out.velocity->getAccessor();
     const float background = static_cast<float>(band_);
-    // Voxel row n has z' = (n + 1/2) voxel; its index z is n near, -n far (z' grows away from
-    // the glass on both faces). Rows from z' = -band to z' = max(f, 0) + band.
-    const int z_lo = std::min(sign_ * n_bottom_, sign_ * c.n_top);
-    const int z_hi = std::max(sign_ * n_bottom_, sign_ * c.n_top);
-    for (int z0 = floor_div(z_lo, kTileColumns) * kTileColumns; z0 <= z_hi; z0 += kTileColumns) {
-      const openvdb::Coord origin(t.ti * kTileColumns, t.tj * kTileColumns, z0);
+    for (int n0 = n_low_; n0 <= c.n_top; n0 += kTileColumns) {  // one leaf per 8 rows
+      const openvdb::Coord origin(t.ti * kTileColumns, t.tj * kTileColumns,
+                                  floor_div(index_z(n0), kTileColumns) * kTileColumns);
       auto* leaf = ls.touchLeaf(origin);
       openvdb::Vec3STree::LeafNodeType* vleaf = velocity_ ? vel.touchLeaf(origin) : nullptr;
       for (int k = 0; k < kTileColumns * kTileColumns; ++k) {
         if (c.drop[k] < 0) continue;
         const int di = k % kTileColumns, dj = k / kTileColumns;
-        const int n_hi = top_row(c.f[k]);
+        const int n1 = std::min(n0 + kTileColumns - 1, top_row(c.f[k]));
         const sim::Droplet& drop = field_.drops()[static_cast<std::size_t>(c.drop[k])];
         const openvdb::Vec3s v(static_cast<float>(drop.vx_m_s), static_cast<float>(drop.vy_m_s),
                                0.f);
-        for (int dz = 0; dz < kTileColumns; ++dz) {
-          const int n = sign_ * (z0 + dz);
-          if (n < n_bottom_ || n > n_hi) continue;
+        for (int n = n0; n <= n1; ++n) {
           const double zp = (n + 0.5) * voxel_;
           const double d = std::max((zp - c.f[k]) / c.norm[k], -zp);
           if (d >= band_) continue;
-          const openvdb::Index offset = leaf->coordToOffset(origin.offsetBy(di, dj, dz));
+          const openvdb::Index offset =
+              leaf->coordToOffset(openvdb::Coord(origin.x() + di, origin.y() + dj, index_z(n)));
           if (d <= -band_) {
             leaf->setValueOff(offset, -background);
           } else {
@@ -115,6 +119,9 @@ class TileWriter {
   }
 
  private:
+  /// Index z of voxel row n (see lowest_row).
+  int index_z(int n) const { return sign_ > 0 ? n - n_low_ : n_low_ - 1 - n; }
+
   /// Highest voxel row the band of a column with field f needs.
   int top_row(double f) const {
     return static_cast<int>(std::ceil((std::max(f, 0.0) + band_) / voxel_ - 0.5));
@@ -123,7 +130,7 @@ class TileWriter {
   /// Fills `c` for tile `t`; false when no column of it reaches the band.
   bool sample_tile(const TileKey& t, TileColumns& c) const {
     bool any = false;
-    c.n_top = n_bottom_;
+    c.n_top = n_low_;
     for (int k = 0; k < kTileColumns * kTileColumns; ++k) {
       const int i = t.ti * kTileColumns + k % kTileColumns;
       const int j = t.tj * kTileColumns + k / kTileColumns;
@@ -145,7 +152,7 @@ class TileWriter {
   const field::HeightField& field_;
   double voxel_, band_;
   int sign_;
-  int n_bottom_;
+  int n_low_;
   bool velocity_;
 };
 
@@ -156,8 +163,10 @@ openvdb::math::Transform::Ptr droplet_transform(const LevelSetOptions& o) {
     throw ValueError(fmt::format("voxel size {} m: expected a positive size", o.voxel_m));
   }
   auto transform = openvdb::math::Transform::createLinearTransform(o.voxel_m);
-  const double offset =
-      o.face == field::DropsFace::Near ? 0.5 * o.voxel_m : -o.glass_thickness_m - 0.5 * o.voxel_m;
+  const int n_low = lowest_row(o);
+  const double offset = o.face == field::DropsFace::Near
+                            ? (n_low + 0.5) * o.voxel_m
+                            : -o.glass_thickness_m - (n_low - 0.5) * o.voxel_m;
   transform->postTranslate(openvdb::Vec3d(0, 0, offset));
   return transform;
 }
