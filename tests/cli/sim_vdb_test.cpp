@@ -57,15 +57,16 @@ TEST(SimVdb, BothFacesReadByVdbPrintAndPyopenvdb) {
 }
 
 TEST(SimVdb, AnUnwritableFolderIsReportedBeforeTheSimulation) {
+  // A folder that cannot be made: its parent is a file (missing folders are made).
   TempDir dir("sim-vdb-missing");
   const ShellResult r = run_shell(
       fmt::format("cat > c.yaml <<'EOF'\n{}EOF\n"
-                  "rivulet sim --config c.yaml --frames 1-200 --vdb nowhere/out.####.vdb\n",
+                  "rivulet sim --config c.yaml --frames 1-200 --vdb c.yaml/out.####.vdb\n",
                   config("far")),
       dir.path());
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("--vdb"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("nowhere/out.0001.vdb"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("c.yaml/out.0001.vdb"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("frame 1/"), std::string::npos) << "simulated before checking\n"
                                                           << r.output;
 }
