@@ -250,6 +250,7 @@ void run_review(const ReviewOptions& o, const CommonOptions& common) {
     if (movie_frames) {
       io::ReviewImageOptions png;
       png.bits = 8;
+      png.png_compression_level = 1;  // read once by ffmpeg, then removed
       io::write_review_image(movie_frames->file(n), image, png);
     }
     if (!o.contact_sheet.empty()) sheet.add(image, fmt::format("{}", frame));

@@ -121,6 +121,7 @@ void write_review_image(const std::string& path, const RgbaImage& image,
   if (channels == 4) spec.alpha_channel = 3;
   if (dpx) spec.attribute("oiio:BitsPerSample", bits);
   if (jpeg) spec.attribute("CompressionQuality", options.jpeg_quality);
+  if (ext == ".png") spec.attribute("png:compressionLevel", options.png_compression_level);
   add_metadata(options, spec);
 
   core::AtomicFile file(path);
@@ -144,7 +145,9 @@ RgbaImage resized(const RgbaImage& image, int width) {
   out.rgba.assign(std::size_t(out.width) * out.height * 4, 0.0f);
   const OIIO::ImageBuf src(float_spec(image), const_cast<float*>(image.rgba.data()));
   OIIO::ImageBuf dst(float_spec(out), out.rgba.data());
-  if (!OIIO::ImageBufAlgo::resize(dst, src)) {
+  // A box filter as wide as the reduction (the average of the pixels each output pixel covers):
+  // OIIO's default filter for shrinking is three times as wide, and 2-D, nine times the work.
+  if (!OIIO::ImageBufAlgo::resize(dst, src, out.width < image.width ? "box" : "")) {
     throw IoError(fmt::format("resizing a review image failed: {}", dst.geterror()));
   }
   return out;

@@ -47,6 +47,7 @@ struct ReviewImageOptions {
                  ///< for DPX)
   bool alpha = false;  ///< keep the alpha channel (PNG, TIFF, DPX)
   int jpeg_quality = 95;
+  int png_compression_level = 6;         ///< zlib level 1 (fastest) to 9 (smallest)
   std::string colorspace;                ///< written as oiio:ColorSpace (the display's name)
   std::string description;               ///< ImageDescription, e.g. the command line
   std::vector<PlateAttribute> metadata;  ///< timeCode and framesPerSecond are written
@@ -60,7 +61,8 @@ void check_review_format(const std::string& path);
 void write_review_image(const std::string& path, const RgbaImage& image,
                         const ReviewImageOptions& options);
 
-/// Resizes `image` to `width` pixels wide, keeping its aspect (OIIO's resize filter).
+/// Resizes `image` to `width` pixels wide, keeping its aspect (OIIO resize; when shrinking, a
+/// box filter as wide as the reduction).
 RgbaImage resized(const RgbaImage& image, int width);
 
 }  // namespace rivulet::io
