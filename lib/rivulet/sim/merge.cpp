@@ -60,43 +60,31 @@ std::size_t MergeGrid::merge(std::vector<Droplet>& drops, std::vector<double>& r
     if (alive[i]) ++cell_start_[cell_of_[i] + 1];
   }
   for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  // Counting sort by cell, stable in index order, into compact copies of what the neighbour
-  // search reads, so that it walks contiguous memory whatever the drops' order.
-  const std::size_t n_alive = cell_start_[n_cells];
-  order_.resize(n_alive);
-  sorted_.resize(n_alive);
+  order_.resize(cell_start_[n_cells]);
   {
+    // counting sort, stable in index order
     std::vector<std::uint32_t>& fill = parent_;
     fill.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
-      if (!alive[i]) continue;
-      const std::uint32_t k = fill[cell_of_[i]]++;
-      order_[k] = static_cast<std::uint32_t>(i);
-      sorted_[k] = {drops[i].x_m, drops[i].y_m, radius[i], active[i] != 0};
+      if (alive[i]) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     }
   }
 
-  // Pairs of overlapping discs with at least one active member, each pair once. The groups
-  // below do not depend on the order the pairs are found in.
   pairs_.clear();
-  for (std::size_t c = 0; c < n_cells; ++c) {
-    const int ci = static_cast<int>(c % cols), cj = static_cast<int>(c / cols);
-    for (std::uint32_t a = cell_start_[c]; a < cell_start_[c + 1]; ++a) {
-      const Sorted& di = sorted_[a];
-      if (!di.active) continue;
-      const std::uint32_t i = order_[a];
-      for (int nj = std::max(0, cj - 1); nj <= std::min(rows - 1, cj + 1); ++nj) {
-        const std::size_t row = static_cast<std::size_t>(nj) * cols;
-        const std::uint32_t k0 = cell_start_[row + std::max(0, ci - 1)];
-        const std::uint32_t k1 = cell_start_[row + std::min(cols - 1, ci + 1) + 1];
-        for (std::uint32_t k = k0; k < k1; ++k) {
-          const Sorted& dj = sorted_[k];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!alive[i] || !active[i]) continue;
+    const Droplet& di = drops[i];
+    const int ci = static_cast<int>(cell_of_[i] % cols), cj = static_cast<int>(cell_of_[i] / cols);
+    for (int nj = std::max(0, cj - 1); nj <= std::min(rows - 1, cj + 1); ++nj) {
+      for (int ni = std::max(0, ci - 1); ni <= std::min(cols - 1, ci + 1); ++ni) {
+        const std::size_t c = static_cast<std::size_t>(nj) * cols + ni;
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           const std::uint32_t j = order_[k];
-          if (j == i || (dj.active && j < i)) continue;
-          const double dx = dj.x_m - di.x_m, dy = dj.y_m - di.y_m;
-          const double reach = di.radius_m + dj.radius_m;
+          if (j == i || (active[j] && j < i)) continue;  // each pair once
+          const double dx = drops[j].x_m - di.x_m, dy = drops[j].y_m - di.y_m;
+          const double reach = radius[i] + radius[j];
           if (dx * dx + dy * dy < reach * reach) {
-            pairs_.push_back(i);
+            pairs_.push_back(static_cast<std::uint32_t>(i));
             pairs_.push_back(j);
           }
         }

@@ -31,12 +31,7 @@ class MergeGrid {
  private:
   std::uint32_t find(std::uint32_t i);
 
-  struct Sorted {  // what the neighbour search reads, in cell order
-    double x_m, y_m, radius_m;
-    bool active;
-  };
   std::vector<std::uint32_t> cell_start_, order_, cell_of_, parent_;
-  std::vector<Sorted> sorted_;
   std::vector<std::uint32_t> pairs_;
 };
 
