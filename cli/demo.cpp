@@ -29,6 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr double kPaneWidthM = 0.32;  // the demo's pane, as wide as the plate shows
+
 struct DemoOptions {
   std::string out_dir = "demo-out";
   int frames = 48;
@@ -171,7 +173,7 @@ class DemoRun {
   }
 
   void write_config() {
-    const double width_m = 0.32;
+    const double width_m = kPaneWidthM;
     const double height_m = width_m * res_.height / res_.width;
     const std::string yaml = fmt::format(
         "# Written by `rivulet demo`: the aged-window preset with rain, on a pane of the\n"
@@ -238,12 +240,20 @@ class DemoRun {
     return fmt::format("{}x{}", std::max(16, res_.width / 2), std::max(16, res_.height / 2));
   }
 
+  // The VDB voxel matches an AOV pixel (0.5 mm at the default size, a quarter of the voxels of
+  // the 0.25 mm default of `rivulet sim`), so the level set is as fine as the comp's picture of
+  // the water.
+  std::string vdb_voxel_mm() const {
+    const double aov_pixel_mm = 1e3 * kPaneWidthM / std::max(16, res_.width / 2);
+    return fmt::format("{:.2f}", std::clamp(aov_pixel_mm, 0.1, 2.0));
+  }
+
   void run_sim() {
     run_rivulet("sim",
                 {"sim", "--config", path("demo.yaml"), "--frames", frames_, "--aov",
                  path("aov/drops.####.exr"), "--resolution", aov_resolution()},
                 {path("aov/drops.####.exr"), path("vdb/drops.####.vdb")},
-                {"--vdb", path("vdb/drops.####.vdb")});
+                {"--vdb", path("vdb/drops.####.vdb"), "--voxel-mm", vdb_voxel_mm()});
   }
 
   void run_comp() {
