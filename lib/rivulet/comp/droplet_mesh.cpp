@@ -28,7 +28,28 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> tris;
   std::vector<openvdb::Vec4I> quads;
-  openvdb::tools::volumeToMesh(grid, points, tris, quads, 0.0, adaptivity, true);
+  // The caps' bases lie on the glass and are not wanted (the tracer has the exact plane): mask
+  // out the one row of voxel cells that straddles the glass face, so they are never meshed.
+  openvdb::tools::VolumeToMesh mesher(0.0, adaptivity, true);
+  const openvdb::CoordBBox active = grid.evalActiveVoxelBoundingBox();
+  if (!active.empty()) {
+    const int base_row = static_cast<int>(
+        std::floor(grid.transform().worldToIndex(openvdb::Vec3d(0, 0, glass_face_z)).z()));
+    auto base = openvdb::BoolGrid::create(false);
+    base->setTransform(grid.transform().copy());
+    base->fill(
+        openvdb::CoordBBox(openvdb::Coord(active.min().x() - 1, active.min().y() - 1, base_row),
+                           openvdb::Coord(active.max().x() + 1, active.max().y() + 1, base_row)),
+        true, true);
+    mesher.setSurfaceMask(base, true);
+  }
+  mesher(grid);
+  points.assign(mesher.pointList().get(), mesher.pointList().get() + mesher.pointListSize());
+  for (std::size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
+    const openvdb::tools::PolygonPool& pool = mesher.polygonPoolList()[n];
+    for (std::size_t i = 0; i < pool.numTriangles(); ++i) tris.push_back(pool.triangle(i));
+    for (std::size_t i = 0; i < pool.numQuads(); ++i) quads.push_back(pool.quad(i));
+  }
   const double voxel = grid.voxelSize()[0];
   const std::size_t nv = points.size();
   vertices_.resize(nv * 3);

@@ -2,6 +2,7 @@
 // raytrace_optics.h.
 #include "rivulet/comp/raytrace_optics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -34,7 +35,19 @@ RaytraceOptics::RaytraceOptics(const OpticsContext& context,
       mesh_(std::move(mesh)),
       max_bounces_(max_bounces),
       analytic_(context),
-      light_(context.settings.light_dir.normalized()) {}
+      light_(context.settings.light_dir.normalized()) {
+  for (float h : context.water.thickness_m) tallest_m_ = std::max(tallest_m_, double(h));
+}
+
+bool RaytraceOptics::may_meet_water(const Vec3& from, const Vec3& dir) const {
+  // Where the ray is over the water's whole height: its start, middle and end on the pane.
+  const double s = tallest_m_ / std::abs(dir.z);
+  for (const double k : {0.0, 0.5, 1.0}) {
+    const Vec3 p = from + dir * (s * k);
+    if (context_.water.sample(p.x, p.y).coverage > 0) return true;
+  }
+  return false;
+}
 
 DropSample RaytraceOptics::trace(double px, double py) const {
   return context_.geometry.glass().side == field::DropsFace::Far ? trace_far(px, py)
@@ -54,6 +67,8 @@ DropSample RaytraceOptics::trace_far(double px, double py) const {
   out.sample_px = Vec2(px, py);
   out.water = w;
   const WaterTexel cur = w;
+  // A ray leaving dry glass that passes over no water within the drops' height meets none.
+  if (!(cur.coverage > 0) && !may_meet_water(p1, d0)) return out;
   // Trails-only pixels: the mesh holds only the current frame's drops.
   if (cur.coverage > 0 && cur.trail >= 0.999f) return analytic_.trace(px, py);
 
@@ -135,6 +150,7 @@ DropSample RaytraceOptics::trace_near(double px, double py) const {
   out.sample_px = Vec2(px, py);
   out.water = w;
   if (w.coverage > 0 && w.trail >= 0.999f) return analytic_.trace(px, py);
+  if (!(w.coverage > 0) && !may_meet_water(p0, -d0)) return out;
   Vec3 pos = cam, dir = d0;
   bool in_water = false, crossed = false, reached_glass = false;
   double throughput = 1, first_r = -1;

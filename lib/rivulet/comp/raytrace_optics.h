@@ -22,12 +22,16 @@ class RaytraceOptics : public DropOptics {
  private:
   DropSample trace_far(double px, double py) const;
   DropSample trace_near(double px, double py) const;
+  /// False when a ray from `from` along `dir` (either way through the layer of water on the
+  /// pane) passes over dry glass for the whole height of the tallest drop: it can meet no water.
+  bool may_meet_water(const Vec3& from, const Vec3& dir) const;
 
   OpticsContext context_;
   std::shared_ptr<const DropletMesh> mesh_;
   int max_bounces_;
   RefractOptics analytic_;
   Vec3 light_;
+  double tallest_m_ = 0;  ///< the thickest water on the pane
 };
 
 }  // namespace rivulet::comp
