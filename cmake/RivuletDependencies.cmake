@@ -38,8 +38,10 @@ rivulet_require(OCIO_FOUND "OpenColorIO" libopencolorio-dev)
 pkg_check_modules(OIIO QUIET IMPORTED_TARGET OpenImageIO)
 rivulet_require(OIIO_FOUND "OpenImageIO" libopenimageio-dev)
 
-find_package(yaml-cpp CONFIG QUIET)
-rivulet_require(yaml-cpp_FOUND "yaml-cpp" libyaml-cpp-dev)
+# libyaml, not yaml-cpp: a scene of 100k scripted drops parses in 0.1 s instead of 4-10 s
+# (docs/building.md, "Why libyaml").
+pkg_check_modules(LIBYAML QUIET IMPORTED_TARGET yaml-0.1)
+rivulet_require(LIBYAML_FOUND "libyaml" libyaml-dev)
 find_package(CLI11 CONFIG QUIET)
 rivulet_require(CLI11_FOUND "CLI11" libcli11-dev)
 find_package(fmt CONFIG QUIET)
@@ -54,9 +56,4 @@ endif()
 if(RIVULET_BUILD_BENCHMARKS)
   find_package(benchmark CONFIG QUIET)
   rivulet_require(benchmark_FOUND "Google Benchmark" libbenchmark-dev)
-endif()
-
-# yaml-cpp 0.7's config names its target without a namespace.
-if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
-  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()

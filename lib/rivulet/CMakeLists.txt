@@ -15,7 +15,7 @@ function(rivulet_module name)
   add_library(rivulet::${name} ALIAS rivulet_${name})
 endfunction()
 
-rivulet_module(core DEPENDS yaml-cpp::yaml-cpp fmt::fmt TBB::tbb nlohmann_json::nlohmann_json
+rivulet_module(core DEPENDS PkgConfig::LIBYAML fmt::fmt TBB::tbb nlohmann_json::nlohmann_json
                Threads::Threads)
 target_compile_definitions(rivulet_core PUBLIC
   RIVULET_VERSION="${PROJECT_VERSION}"

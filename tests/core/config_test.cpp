@@ -85,6 +85,22 @@ TEST(ConfigExtends, PresetByNameDeepMergeAndLocations) {
   EXPECT_EQ(c.integer("seed"), 9);
 }
 
+TEST(ConfigLocations, DottedKeysWithListIndices) {
+  Config c = Config::load_string(
+      "pane:\n  tilt_deg: 80\ndrops:\n  - {volume_ul: 1}\n  - volume_ul: 2\n", "c.yaml", {});
+  EXPECT_EQ(c.location("pane.tilt_deg").str(), "c.yaml:2:13");
+  EXPECT_EQ(c.key_location("pane.tilt_deg").str(), "c.yaml:2:3");
+  EXPECT_EQ(c.location("drops[1].volume_ul").str(), "c.yaml:5:16");
+  EXPECT_EQ(c.key_location("drops[1].volume_ul").str(), "c.yaml:5:5");
+  EXPECT_EQ(c.location("drops[0]").str(), "c.yaml:4:5");
+  EXPECT_EQ(c.location("drops[2]").str(), "");
+  EXPECT_EQ(c.location("pane.nope").str(), "");
+  EXPECT_EQ(c.location("pane[0]").str(), "");
+  c.apply_set("drops[0].volume_ul=3");
+  EXPECT_EQ(c.location("drops[0].volume_ul").str(), "--set");
+  EXPECT_EQ(c.location("drops[1].volume_ul").str(), "c.yaml:5:16");
+}
+
 TEST(ConfigErrors, DuplicateKey) {
   EXPECT_EQ(what_of([] { Config::load_string("pane:\n  tilt_deg: 1\n  tilt_deg: 2\n", "c.yaml"); }),
             "c.yaml:3:3: duplicate key 'pane.tilt_deg' (first at c.yaml:2:3)");

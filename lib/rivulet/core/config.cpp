@@ -1,6 +1,6 @@
-// Config loading: YAML files (yaml-cpp) with `extends:` presets merged deeply (the extending
-// file's keys win), `--set a.b=value` overrides, and the file:line:column of every key and value
-// kept for error messages. Validation against a Schema is in config_schema.cpp.
+// Config loading: YAML files (libyaml, config_node.cpp) with `extends:` presets merged deeply (the
+// extending file's keys win), `--set a.b=value` overrides, and the file:line:column of every key
+// and value kept for error messages. Validation against a Schema is in config_schema.cpp.
 #include "rivulet/core/config.h"
 
 #include <algorithm>
@@ -28,62 +28,19 @@ std::string SourceLocation::str() const {
 
 namespace {
 
-using LocationMap = std::map<std::string, SourceLocation>;
-
-SourceLocation location_of(const YAML::Node& node, const std::string& file, bool use_marks) {
-  const YAML::Mark mark = node.Mark();
-  if (!use_marks || mark.is_null()) return {file, 0, 0};
-  return {file, mark.line + 1, mark.column + 1};
-}
-
-// Records where every key and value under `node` (at dotted `path`) sits in `file`.
-void record_locations(const YAML::Node& node, const std::string& path, const std::string& file,
-                      bool use_marks, LocationMap& values, LocationMap& keys) {
-  if (!path.empty()) values[path] = location_of(node, file, use_marks);
-  if (node.IsMap()) {
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string key = join_key(path, it->first.Scalar());
-      const SourceLocation here = location_of(it->first, file, use_marks);
-      if (const auto first = keys.find(key); first != keys.end() && first->second.file == file) {
-        throw ConfigError(fmt::format("{}: duplicate key '{}' (first at {})", here.str(), key,
-                                      first->second.str()));
+// Deep-merges map `src` into map `dst`: maps merge (taking the location of `src`), anything else
+// replaces.
+void merge_maps(ConfigNode& dst, ConfigNode&& src) {
+  for (auto& entry : src.entries()) {
+    ConfigNode* existing = dst.find(entry.key);
+    if (existing && existing->is_map() && entry.value.is_map()) {
+      existing->set_mark(entry.value.mark());
+      for (auto& dst_entry : dst.entries()) {
+        if (dst_entry.key == entry.key) dst_entry.key_mark = entry.key_mark;
       }
-      keys[key] = here;
-      record_locations(it->second, key, file, use_marks, values, keys);
-    }
-  } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      record_locations(node[i], fmt::format("{}[{}]", path, i), file, use_marks, values, keys);
-    }
-  }
-}
-
-bool is_under(const std::string& key, const std::string& path) {
-  if (key.size() < path.size() || key.compare(0, path.size(), path) != 0) return false;
-  return key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[';
-}
-
-void erase_under(LocationMap& map, const std::string& path) {
-  for (auto it = map.lower_bound(path);
-       it != map.end() && it->first.compare(0, path.size(), path) == 0;) {
-    it = is_under(it->first, path) ? map.erase(it) : std::next(it);
-  }
-}
-
-// Deep-merges map `src` into map `dst`: maps merge, anything else replaces. Collects the dotted
-// paths whose old contents were replaced.
-void merge_maps(YAML::Node dst, const YAML::Node& src, const std::string& prefix,
-                std::vector<std::string>& replaced) {
-  for (auto it = src.begin(); it != src.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const std::string path = join_key(prefix, key);
-    const YAML::Node& const_dst = dst;
-    YAML::Node existing = const_dst[key];
-    if (existing && existing.IsMap() && it->second.IsMap()) {
-      merge_maps(existing, it->second, path, replaced);
+      merge_maps(*existing, std::move(entry.value));
     } else {
-      dst[key] = YAML::Clone(it->second);
-      replaced.push_back(path);
+      dst.set(std::move(entry.key), std::move(entry.value), entry.key_mark);
     }
   }
 }
@@ -139,49 +96,41 @@ class ConfigLoader {
 
   Config load_text(const std::string& text, const std::string& name, const std::string& dir) {
     Config config;
-    try {
-      config.root_ = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      const SourceLocation where{name, e.mark.is_null() ? 0 : e.mark.line + 1,
-                                 e.mark.is_null() ? 0 : e.mark.column + 1};
-      throw ConfigError(fmt::format("{}{}", prefix_of(where), e.msg));
-    }
-    if (!config.root_ || config.root_.IsNull()) config.root_ = YAML::Node(YAML::NodeType::Map);
-    if (!config.root_.IsMap()) {
+    const int file = file_index(name);
+    ConfigNode root = parse_yaml(text, name, file);
+    if (root.is_null()) root = ConfigNode::map(root.mark());
+    config.files_ = files_;
+    if (!root.is_map()) {
       throw ConfigError(fmt::format("{}a config must be a map of keys, got {}",
-                                    prefix_of(location_of(config.root_, name, true)),
-                                    describe(config.root_)));
+                                    prefix_of(config.location_of(root.mark())), describe(root)));
     }
-    record_locations(config.root_, "", name, true, config.locations_, config.key_locations_);
+    config.root_ = std::move(root);
 
-    const YAML::Node& const_root = config.root_;
-    const YAML::Node extends = const_root["extends"];
+    const ConfigNode* extends = config.root_.find("extends");
     if (!extends) return config;
     Config merged;
-    merged.root_ = YAML::Node(YAML::NodeType::Map);
-    const SourceLocation extends_at = config.location("extends");
-    std::vector<YAML::Node> names;
-    if (extends.IsScalar()) {
+    const SourceLocation extends_at = config.location_of(extends->mark());
+    std::vector<const ConfigNode*> names;
+    if (extends->is_scalar()) {
       names.push_back(extends);
-    } else if (extends.IsSequence()) {
-      for (const auto& item : extends) names.push_back(item);
+    } else if (extends->is_sequence()) {
+      for (const auto& item : extends->items()) names.push_back(&item);
     }
     if (names.empty()) {
       throw ConfigError(fmt::format("{}extends: expected a preset name or a path, got {}",
-                                    prefix_of(extends_at), describe(extends)));
+                                    prefix_of(extends_at), describe(*extends)));
     }
-    for (const auto& item : names) {
-      const SourceLocation item_at = location_of(item, name, true);
-      if (!item.IsScalar() || item.Scalar().empty()) {
+    for (const ConfigNode* item : names) {
+      const SourceLocation item_at = config.location_of(item->mark());
+      if (!item->is_scalar() || item->text().empty()) {
         throw ConfigError(fmt::format("{}extends: expected a preset name or a path, got {}",
-                                      prefix_of(item_at), describe(item)));
+                                      prefix_of(item_at), describe(*item)));
       }
-      merge(merged, load_file(find_preset(item.Scalar(), dir, item_at), item_at));
+      merge_maps(merged.root_, load_file(find_preset(item->text(), dir, item_at), item_at).root_);
     }
-    config.root_.remove("extends");
-    erase_under(config.locations_, "extends");
-    erase_under(config.key_locations_, "extends");
-    merge(merged, config);
+    config.root_.erase("extends");
+    merge_maps(merged.root_, std::move(config.root_));
+    merged.files_ = files_;
     return merged;
   }
 
@@ -215,18 +164,16 @@ class ConfigLoader {
     throw ConfigError(message);
   }
 
-  static void merge(Config& dst, const Config& src) {
-    std::vector<std::string> replaced;
-    merge_maps(dst.root_, src.root_, "", replaced);
-    for (const auto& path : replaced) {
-      erase_under(dst.locations_, path);
-      erase_under(dst.key_locations_, path);
-    }
-    for (const auto& [k, v] : src.locations_) dst.locations_[k] = v;
-    for (const auto& [k, v] : src.key_locations_) dst.key_locations_[k] = v;
+  // The index of `name` in the table of file names that the marks of this load share.
+  int file_index(const std::string& name) {
+    const auto it = std::find(files_.begin(), files_.end(), name);
+    if (it != files_.end()) return static_cast<int>(it - files_.begin());
+    files_.push_back(name);
+    return static_cast<int>(files_.size()) - 1;
   }
 
   std::vector<std::string> preset_dirs_;
+  std::vector<std::string> files_;
   std::vector<std::string> stack_;
 };
 
@@ -288,61 +235,56 @@ void Config::apply_set(const std::string& assignment) {
   std::string key = assignment.substr(0, eq);
   key.erase(key.find_last_not_of(" \t") + 1);
   const std::string value_text = assignment.substr(eq + 1);
-  YAML::Node value;
+  auto file = std::find(files_.begin(), files_.end(), "--set");
+  if (file == files_.end()) file = files_.insert(files_.end(), "--set");
+  const NodeMark set_mark{static_cast<int>(file - files_.begin()), 0, 0};
+  ConfigNode value;
   try {
-    value = YAML::Load(value_text);
-  } catch (const YAML::Exception& e) {
+    value = parse_yaml(value_text, "--set", set_mark.file);
+  } catch (const YamlError& e) {
     throw ConfigError(fmt::format("--set '{}': cannot parse the value '{}' as YAML: {}", assignment,
-                                  value_text, e.msg));
+                                  value_text, e.problem()));
   }
+  value.mark_all(set_mark);
   const std::vector<KeyPart> parts = split_set_key(key, assignment);
-  if (!root_ || !root_.IsMap()) root_ = YAML::Node(YAML::NodeType::Map);
 
-  YAML::Node node = root_;
+  ConfigNode* node = &root_;
   std::string path;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const KeyPart& part = parts[p];
     const bool last_part = p + 1 == parts.size();
     path = join_key(path, part.name);
     if (last_part && part.indices.empty()) {
-      node[part.name] = value;
-      break;
+      node->set(part.name, std::move(value), set_mark);
+      return;
     }
-    const YAML::Node existing = static_cast<const YAML::Node&>(node)[part.name];
-    if (!existing || existing.IsNull()) {
+    ConfigNode* child = node->find(part.name);
+    if (!child || child->is_null()) {
       if (!part.indices.empty()) {
         throw ConfigError(fmt::format("--set '{}': '{}' is not a list", assignment, path));
       }
-      node[part.name] = YAML::Node(YAML::NodeType::Map);
+      child = &node->set(part.name, ConfigNode::map());
     }
-    YAML::Node child = node[part.name];
     for (std::size_t i = 0; i < part.indices.size(); ++i) {
       const long index = part.indices[i];
-      if (!child.IsSequence() || index >= static_cast<long>(child.size())) {
+      if (!child->is_sequence() || index >= static_cast<long>(child->size())) {
         throw ConfigError(fmt::format(
             "--set '{}': '{}' has no item [{}]{}", assignment, path, index,
-            child.IsSequence() ? fmt::format(" (it has {})", child.size()) : " (not a list)"));
+            child->is_sequence() ? fmt::format(" (it has {})", child->size()) : " (not a list)"));
       }
       path += fmt::format("[{}]", index);
+      child = &child->items()[static_cast<std::size_t>(index)];
       if (last_part && i + 1 == part.indices.size()) {
-        child[static_cast<std::size_t>(index)] = value;
-        break;
+        *child = std::move(value);
+        return;
       }
-      YAML::Node item = static_cast<const YAML::Node&>(child)[static_cast<std::size_t>(index)];
-      child.reset(item);
     }
-    if (last_part) break;
-    if (!child.IsMap()) {
+    if (!child->is_map()) {
       throw ConfigError(fmt::format("--set '{}': '{}' is not a map (it holds {})", assignment, path,
-                                    describe(child)));
+                                    describe(*child)));
     }
-    node.reset(child);
+    node = child;
   }
-  erase_under(locations_, path);
-  erase_under(key_locations_, path);
-  key_locations_[path] = {"--set", 0, 0};
-  record_locations(value, path, "--set", false, locations_, key_locations_);
-  if (locations_.count(path) == 0) locations_[path] = {"--set", 0, 0};
 }
 
 std::string Config::path_from(const std::string& key, const std::string& path) const {
@@ -352,14 +294,21 @@ std::string Config::path_from(const std::string& key, const std::string& path) c
   return (fs::path(where.file).parent_path() / path).lexically_normal().string();
 }
 
+SourceLocation Config::location_of(const NodeMark& mark) const {
+  if (mark.file < 0 || mark.file >= static_cast<int>(files_.size())) return {};
+  return {files_[static_cast<std::size_t>(mark.file)], mark.line, mark.column};
+}
+
 SourceLocation Config::location(const std::string& key) const {
-  const auto it = locations_.find(key);
-  return it == locations_.end() ? SourceLocation{} : it->second;
+  const ConfigNode* node = config_detail::find_key(root_, key);
+  return node ? location_of(node->mark()) : SourceLocation{};
 }
 
 SourceLocation Config::key_location(const std::string& key) const {
-  const auto it = key_locations_.find(key);
-  return it == key_locations_.end() ? location(key) : it->second;
+  const ConfigNode::Entry* entry = nullptr;
+  const ConfigNode* node = config_detail::find_key(root_, key, &entry);
+  if (entry && entry->key_mark.file >= 0) return location_of(entry->key_mark);
+  return node ? location_of(node->mark()) : SourceLocation{};
 }
 
 std::vector<std::string> Config::default_preset_dirs() {

@@ -1,5 +1,6 @@
 /// @file config.h
-/// @brief YAML configs (yaml-cpp) resolved against a schema into typed, unit-suffixed values.
+/// @brief YAML configs (read with libyaml into config_node.h trees) resolved against a schema into
+/// typed, unit-suffixed values.
 ///
 /// A Config is loaded from a file (following `extends: preset-name-or-path`, recursively, with
 /// the including file's keys winning), then `--set a.b=value` overrides are applied, then a
@@ -17,14 +18,14 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "rivulet/core/animated.h"
+#include "rivulet/core/config_node.h"
 
 namespace rivulet::core {
 
@@ -37,7 +38,7 @@ struct SourceLocation {
   std::string str() const;
 };
 
-/// A YAML document as loaded, before validation. Keeps the location of every value.
+/// A YAML document as loaded, before validation. Every node keeps its location.
 class Config {
  public:
   /// Loads `path`, following `extends:` (a preset name looked up in `preset_dirs` as
@@ -50,10 +51,12 @@ class Config {
   /// Applies one override "a.b.c=value"; the value is parsed as YAML (so "[1, 2]" is a list).
   void apply_set(const std::string& assignment);
 
-  /// The merged tree.
-  const YAML::Node& root() const { return root_; }
+  /// The merged tree (a map).
+  const ConfigNode& root() const { return root_; }
   /// Location of the value at a dotted key, or {} if unknown.
   SourceLocation location(const std::string& key) const;
+  /// Location of a node of root() (its mark, with the file name of the file that set it).
+  SourceLocation location_of(const NodeMark& mark) const;
   /// Location of the key itself (where an unknown key is reported), or location(key).
   SourceLocation key_location(const std::string& key) const;
   /// A path read from `key`, made relative to the folder of the file that set it (a preset's
@@ -65,9 +68,8 @@ class Config {
   static std::vector<std::string> default_preset_dirs();
 
  private:
-  YAML::Node root_;
-  std::map<std::string, SourceLocation> locations_;
-  std::map<std::string, SourceLocation> key_locations_;
+  ConfigNode root_ = ConfigNode::map();
+  std::vector<std::string> files_;  ///< the file names that marks index
   friend class ConfigLoader;
 };
 
@@ -78,7 +80,7 @@ enum class ValueKind { Number, Integer, Bool, String, Vec2, Animated, AnimatedVe
 struct KeySpec {
   std::string key;  ///< dotted, e.g. "pane.tilt_deg"; for list items see Schema::add_list
   ValueKind kind = ValueKind::Number;
-  YAML::Node default_value;  ///< null: the key is optional with no value
+  ConfigNode default_value;  ///< null: the key is optional with no value
   double min = -1e300;       ///< inclusive range for numbers (and each animated key value)
   double max = 1e300;
   std::vector<std::string> choices;  ///< allowed strings for String keys (empty: any)
@@ -146,10 +148,12 @@ class ResolvedConfig {
   std::string to_yaml() const;
   /// 16 hex digits of FNV-1a 64 over to_yaml().
   std::string hash() const;
-  const YAML::Node& tree() const { return tree_; }
+  /// The resolved tree (numbers in canonical text; strings as non-plain scalars).
+  const ConfigNode& tree() const { return *tree_; }
 
  private:
-  YAML::Node tree_;
+  std::shared_ptr<const ConfigNode> root_;  ///< shared by the items that list() returns
+  const ConfigNode* tree_ = nullptr;
   friend class Schema;
 };
 

@@ -1,6 +1,8 @@
 // A resolved config: typed getters by dotted key, the canonical YAML text (keys sorted, defaults
-// included) and its FNV-1a 64 hash, which output metadata and checkpoints carry.
+// included, config_emit.cpp) and its FNV-1a 64 hash, which output metadata and checkpoints carry;
+// and the dotted-key helpers of the config trees.
 #include <algorithm>
+#include <charconv>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -17,20 +19,19 @@ std::string format_number(double value) {
   return fmt::format("{}", value);
 }
 
-void set_path(YAML::Node& root, const std::string& key, const YAML::Node& value) {
-  YAML::Node node = root;
+void set_path(ConfigNode& root, const std::string& key, ConfigNode value) {
+  ConfigNode* node = &root;
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
     if (dot == std::string::npos) {
-      node[part] = value;
+      node->set(std::move(part), std::move(value));
       return;
     }
-    const YAML::Node existing = static_cast<const YAML::Node&>(node)[part];
-    if (!existing || !existing.IsMap()) node[part] = YAML::Node(YAML::NodeType::Map);
-    const YAML::Node child = node[part];
-    node.reset(child);
+    ConfigNode* child = node->find(part);
+    if (!child || !child->is_map()) child = &node->set(std::move(part), ConfigNode::map());
+    node = child;
     start = dot + 1;
   }
 }
@@ -39,34 +40,63 @@ std::string join_key(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-std::string describe(const YAML::Node& node) {
-  if (!node || node.IsNull()) return "nothing";
-  if (node.IsMap()) return "a map";
-  if (node.IsSequence()) return "a list";
-  return "'" + node.Scalar() + "'";
+std::string describe(const ConfigNode& node) {
+  if (node.is_null()) return "nothing";
+  if (node.is_map()) return "a map";
+  if (node.is_sequence()) return "a list";
+  return "'" + node.text() + "'";
 }
 
-YAML::Node get_path(const YAML::Node& root, const std::string& key) {
-  YAML::Node node = root;
+const ConfigNode* get_path(const ConfigNode& root, const std::string& key) {
+  const ConfigNode* node = &root;
   std::size_t start = 0;
-  while (true) {
+  while (node) {
     const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    // Iterating, not operator[]: yaml-cpp's lookup by key allocates in the tree's shared memory,
-    // which would make concurrent reads of one ResolvedConfig a data race.
-    YAML::Node child(YAML::NodeType::Undefined);
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      if (it->first.Scalar() == part) {
-        child.reset(it->second);
-        break;
-      }
-    }
-    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    if (dot == std::string::npos) return child;
-    node.reset(child);
+    const std::string_view part =
+        std::string_view(key).substr(start, dot == std::string::npos ? dot : dot - start);
+    node = node->find(part);
+    if (dot == std::string::npos) return node;
     start = dot + 1;
   }
+  return nullptr;
+}
+
+const ConfigNode* find_key(const ConfigNode& root, const std::string& key,
+                           const ConfigNode::Entry** entry) {
+  const ConfigNode* node = &root;
+  const ConfigNode::Entry* last_entry = nullptr;
+  std::size_t pos = 0;
+  while (node && pos <= key.size()) {
+    const std::size_t end = key.find_first_of(".[", pos);
+    const std::string_view name =
+        std::string_view(key).substr(pos, end == std::string::npos ? end : end - pos);
+    last_entry = nullptr;
+    if (!name.empty()) {
+      if (!node->is_map()) return nullptr;
+      const auto& entries = node->entries();
+      const auto it = std::find_if(entries.begin(), entries.end(),
+                                   [&](const ConfigNode::Entry& e) { return e.key == name; });
+      if (it == entries.end()) return nullptr;
+      last_entry = &*it;
+      node = &it->value;
+    }
+    pos = end;
+    while (pos != std::string::npos && key[pos] == '[') {  // list indices
+      const std::size_t close = key.find(']', pos);
+      if (close == std::string::npos || !node->is_sequence()) return nullptr;
+      std::size_t index = 0;
+      const auto [p, ec] = std::from_chars(key.data() + pos + 1, key.data() + close, index);
+      if (ec != std::errc() || p != key.data() + close || index >= node->size()) return nullptr;
+      node = &node->items()[index];
+      last_entry = nullptr;
+      pos = close + 1 < key.size() ? close + 1 : std::string::npos;
+    }
+    if (pos == std::string::npos) break;
+    if (key[pos] != '.') return nullptr;
+    ++pos;
+  }
+  if (entry) *entry = last_entry;
+  return node;
 }
 
 }  // namespace config_detail
@@ -75,126 +105,83 @@ namespace {
 
 using config_detail::get_path;
 
-bool has_map(const YAML::Node& node) {
-  if (node.IsMap()) return true;
-  if (!node.IsSequence()) return false;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    if (has_map(node[i])) return true;
-  }
-  return false;
+double to_double(const ConfigNode& node, const std::string& key) {
+  const std::optional<double> value = node.to_double();
+  if (!value) throw std::logic_error(fmt::format("config key '{}' is not a number", key));
+  return *value;
 }
 
-void emit(YAML::Emitter& out, const YAML::Node& node) {
-  if (node.IsMap()) {
-    std::vector<std::string> keys;
-    for (auto it = node.begin(); it != node.end(); ++it) keys.push_back(it->first.Scalar());
-    std::sort(keys.begin(), keys.end());
-    out << YAML::BeginMap;
-    for (const auto& key : keys) {
-      out << YAML::Key << key << YAML::Value;
-      emit(out, node[key]);
-    }
-    out << YAML::EndMap;
-  } else if (node.IsSequence()) {
-    out << (has_map(node) ? YAML::Block : YAML::Flow) << YAML::BeginSeq;
-    for (std::size_t i = 0; i < node.size(); ++i) emit(out, node[i]);
-    out << YAML::EndSeq;
-  } else if (node.IsScalar()) {
-    const std::string& s = node.Scalar();
-    const bool reads_as_null = s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL";
-    if (reads_as_null) out << YAML::DoubleQuoted;
-    out << s;
-  } else {
-    out << YAML::Null;
-  }
-}
-
-double to_double(const YAML::Node& node, const std::string& key) {
-  double value = 0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
-    throw std::logic_error(fmt::format("config key '{}' is not a number", key));
-  }
-  return value;
-}
-
-std::pair<double, double> to_pair(const YAML::Node& node, const std::string& key) {
-  if (!node.IsSequence() || node.size() != 2) {
+std::pair<double, double> to_pair(const ConfigNode& node, const std::string& key) {
+  if (!node.is_sequence() || node.size() != 2) {
     throw std::logic_error(fmt::format("config key '{}' is not [x, y]", key));
   }
-  return {to_double(node[0], key), to_double(node[1], key)};
+  return {to_double(node.items()[0], key), to_double(node.items()[1], key)};
 }
 
-}  // namespace
-
-namespace {
-
-YAML::Node required(const YAML::Node& tree, const std::string& key) {
-  YAML::Node node = get_path(tree, key);
-  if (!node || node.IsNull()) {
+const ConfigNode& required(const ConfigNode& tree, const std::string& key) {
+  const ConfigNode* node = get_path(tree, key);
+  if (!node || node->is_null()) {
     throw std::logic_error(fmt::format("config key '{}' is not in the resolved config", key));
   }
-  return node;
+  return *node;
 }
 
 }  // namespace
 
 double ResolvedConfig::number(const std::string& key) const {
-  return to_double(required(tree_, key), key);
+  return to_double(required(*tree_, key), key);
 }
 
 long long ResolvedConfig::integer(const std::string& key) const {
-  long long value = 0;
-  if (!YAML::convert<long long>::decode(required(tree_, key), value)) {
-    throw std::logic_error(fmt::format("config key '{}' is not an integer", key));
-  }
-  return value;
+  const std::optional<long long> value = required(*tree_, key).to_integer();
+  if (!value) throw std::logic_error(fmt::format("config key '{}' is not an integer", key));
+  return *value;
 }
 
 bool ResolvedConfig::boolean(const std::string& key) const {
-  bool value = false;
-  if (!YAML::convert<bool>::decode(required(tree_, key), value)) {
-    throw std::logic_error(fmt::format("config key '{}' is not a boolean", key));
-  }
-  return value;
+  const std::optional<bool> value = required(*tree_, key).to_bool();
+  if (!value) throw std::logic_error(fmt::format("config key '{}' is not a boolean", key));
+  return *value;
 }
 
 std::string ResolvedConfig::string(const std::string& key) const {
-  const YAML::Node node = required(tree_, key);
-  if (!node.IsScalar()) throw std::logic_error(fmt::format("config key '{}' is not a string", key));
-  return node.Scalar();
+  const ConfigNode& node = required(*tree_, key);
+  if (!node.is_scalar()) {
+    throw std::logic_error(fmt::format("config key '{}' is not a string", key));
+  }
+  return node.text();
 }
 
 bool ResolvedConfig::has(const std::string& key) const {
-  const YAML::Node node = get_path(tree_, key);
-  return node && !node.IsNull();
+  const ConfigNode* node = get_path(*tree_, key);
+  return node && !node->is_null();
 }
 
 std::pair<double, double> ResolvedConfig::vec2(const std::string& key) const {
-  return to_pair(required(tree_, key), key);
+  return to_pair(required(*tree_, key), key);
 }
 
 Animated ResolvedConfig::animated(const std::string& key) const {
-  const YAML::Node node = required(tree_, key);
-  if (node.IsScalar()) return Animated(to_double(node, key));
+  const ConfigNode& node = required(*tree_, key);
+  if (node.is_scalar()) return Animated(to_double(node, key));
   std::vector<std::pair<double, double>> keys;
-  for (std::size_t i = 0; i < node.size(); ++i) keys.push_back(to_pair(node[i], key));
+  for (const auto& item : node.items()) keys.push_back(to_pair(item, key));
   return Animated(std::move(keys));
 }
 
 AnimatedVec2 ResolvedConfig::animated_vec2(const std::string& key) const {
-  const YAML::Node node = required(tree_, key);
-  if (node.IsSequence() && node.size() == 2 && node[0].IsScalar()) {
+  const ConfigNode& node = required(*tree_, key);
+  if (node.is_sequence() && node.size() == 2 && node.items()[0].is_scalar()) {
     const auto [x, y] = to_pair(node, key);
     return AnimatedVec2(x, y);
   }
   std::vector<std::pair<double, double>> xs, ys;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const YAML::Node k = node[i];
-    if (!k.IsSequence() || k.size() != 2) {
+  for (const auto& k : node.items()) {
+    if (!k.is_sequence() || k.size() != 2) {
       throw std::logic_error(fmt::format("config key '{}' is not animated [x, y]", key));
     }
-    const double frame = to_double(k[0], key);
-    const auto [x, y] = to_pair(k[1], key);
+    const double frame = to_double(k.items()[0], key);
+    const auto [x, y] = to_pair(k.items()[1], key);
     xs.emplace_back(frame, x);
     ys.emplace_back(frame, y);
   }
@@ -202,21 +189,23 @@ AnimatedVec2 ResolvedConfig::animated_vec2(const std::string& key) const {
 }
 
 std::vector<ResolvedConfig> ResolvedConfig::list(const std::string& key) const {
-  const YAML::Node node = required(tree_, key);
-  if (!node.IsSequence()) throw std::logic_error(fmt::format("config key '{}' is not a list", key));
+  const ConfigNode& node = required(*tree_, key);
+  if (!node.is_sequence()) {
+    throw std::logic_error(fmt::format("config key '{}' is not a list", key));
+  }
   std::vector<ResolvedConfig> items;
-  for (std::size_t i = 0; i < node.size(); ++i) {
+  items.reserve(node.size());
+  for (const auto& item : node.items()) {
     ResolvedConfig resolved;
-    resolved.tree_ = node[i];
+    resolved.root_ = root_;
+    resolved.tree_ = &item;
     items.push_back(std::move(resolved));
   }
   return items;
 }
 
 std::string ResolvedConfig::to_yaml() const {
-  YAML::Emitter out;
-  emit(out, tree_);
-  return std::string(out.c_str()) + "\n";
+  return config_detail::emit_yaml(*tree_);
 }
 
 std::string ResolvedConfig::hash() const {

@@ -87,11 +87,12 @@ const char* kind_text(ValueKind kind) {
   return "a value";
 }
 
-// Resolves one config (or one list item) against one schema.
+// Resolves one config (or the items of one list, one after the other) against one schema. The
+// work per item is proportional to its keys: locations come from the nodes' marks, and the
+// dotted names of keys are only built for messages.
 class Resolver {
  public:
-  Resolver(const Schema& schema, const Config& config, std::string path_prefix)
-      : schema_(schema), config_(config), path_prefix_(std::move(path_prefix)) {
+  Resolver(const Schema& schema, const Config& config) : schema_(schema), config_(config) {
     for (const auto& spec : schema.keys()) {
       for (std::string group = parent_of(spec.key); !group.empty(); group = parent_of(group)) {
         groups_.insert(group);
@@ -99,58 +100,58 @@ class Resolver {
     }
   }
 
-  YAML::Node resolve(const YAML::Node& node) {
-    YAML::Node out(YAML::NodeType::Map);
-    walk(node, "", out);
-    for (const auto& spec : schema_.keys()) {
-      if (seen_.count(spec.key) || !spec.default_value || spec.default_value.IsNull()) continue;
-      set_path(out, spec.key, YAML::Clone(spec.default_value));
+  // `prefix`: the dotted key of the list item being resolved ("" for a whole config).
+  ConfigNode resolve(const ConfigNode& node, const std::string& prefix) const {
+    ConfigNode out = ConfigNode::map();
+    std::vector<bool> seen(schema_.keys().size(), false);
+    walk(node, "", prefix, out, seen);
+    for (std::size_t i = 0; i < schema_.keys().size(); ++i) {
+      const KeySpec& spec = schema_.keys()[i];
+      if (seen[i] || spec.default_value.is_null()) continue;
+      set_path(out, spec.key, spec.default_value);
     }
     return out;
   }
 
  private:
-  std::string full(const std::string& rel) const {
-    if (path_prefix_.empty()) return rel;
-    return rel.empty() ? path_prefix_ : path_prefix_ + "." + rel;
+  static std::string full(const std::string& prefix, const std::string& rel) {
+    if (prefix.empty()) return rel;
+    return rel.empty() ? prefix : prefix + "." + rel;
   }
 
-  [[noreturn]] void fail(const std::string& rel, const std::string& what) const {
-    throw_at(config_.location(full(rel)), what);
-  }
-
-  [[noreturn]] static void throw_at(const SourceLocation& where, const std::string& what) {
-    const std::string at = where.str();
+  [[noreturn]] void throw_at(const NodeMark& mark, const std::string& what) const {
+    const std::string at = config_.location_of(mark).str();
     throw ConfigError(at.empty() ? what : at + ": " + what);
   }
 
-  void walk(const YAML::Node& node, const std::string& rel_prefix, YAML::Node& out) {
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string rel = join_key(rel_prefix, it->first.Scalar());
-      const KeySpec* spec = find(rel);
-      if (spec) {
-        seen_.insert(rel);
-        YAML::Node value = check(*spec, it->second, rel);
-        if (value) set_path(out, rel, value);
+  void walk(const ConfigNode& node, const std::string& rel_prefix, const std::string& prefix,
+            ConfigNode& out, std::vector<bool>& seen) const {
+    for (const auto& entry : node.entries()) {
+      const std::string rel = join_key(rel_prefix, entry.key);
+      const std::size_t index = find(rel);
+      if (index < schema_.keys().size()) {
+        seen[index] = true;
+        set_path(out, rel, check(schema_.keys()[index], entry.value, rel, prefix));
       } else if (groups_.count(rel)) {
-        if (it->second.IsNull()) continue;
-        if (!it->second.IsMap()) {
-          fail(rel,
-               fmt::format("{}: expected a map of keys, got {}", full(rel), describe(it->second)));
+        if (entry.value.is_null()) continue;
+        if (!entry.value.is_map()) {
+          throw_at(entry.value.mark(), fmt::format("{}: expected a map of keys, got {}",
+                                                   full(prefix, rel), describe(entry.value)));
         }
-        walk(it->second, rel, out);
+        walk(entry.value, rel, prefix, out, seen);
       } else {
-        unknown(rel);
+        unknown(rel, prefix, entry);
       }
     }
   }
 
-  [[noreturn]] void unknown(const std::string& rel) const {
+  [[noreturn]] void unknown(const std::string& rel, const std::string& prefix,
+                            const ConfigNode::Entry& entry) const {
     std::vector<std::string> candidates;
-    for (const auto& spec : schema_.keys()) candidates.push_back(full(spec.key));
-    for (const auto& group : groups_) candidates.push_back(full(group));
-    std::string message = fmt::format("unknown key '{}'", full(rel));
-    const std::string best = nearest_key(full(rel), candidates);
+    for (const auto& spec : schema_.keys()) candidates.push_back(full(prefix, spec.key));
+    for (const auto& group : groups_) candidates.push_back(full(prefix, group));
+    std::string message = fmt::format("unknown key '{}'", full(prefix, rel));
+    const std::string best = nearest_key(full(prefix, rel), candidates);
     if (!best.empty()) {
       message += fmt::format("; did you mean '{}'?", best);
     } else {
@@ -163,185 +164,185 @@ class Resolver {
         }
       }
       if (!siblings.empty()) {
-        message +=
-            fmt::format(" (valid keys{}: {})", parent.empty() ? "" : " in '" + full(parent) + "'",
-                        fmt::join(siblings, ", "));
+        message += fmt::format(" (valid keys{}: {})",
+                               parent.empty() ? "" : " in '" + full(prefix, parent) + "'",
+                               fmt::join(siblings, ", "));
       }
     }
-    throw_at(config_.key_location(full(rel)), message);
+    throw_at(entry.key_mark.file >= 0 ? entry.key_mark : entry.value.mark(), message);
   }
 
-  const KeySpec* find(const std::string& rel) const {
-    for (const auto& spec : schema_.keys()) {
-      if (spec.key == rel) return &spec;
+  // The index of the spec of `rel`, or the number of specs.
+  std::size_t find(const std::string& rel) const {
+    const auto& keys = schema_.keys();
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (keys[i].key == rel) return i;
     }
-    return nullptr;
+    return keys.size();
   }
 
   // A finite number in range; `label` names it in messages.
-  std::string number(const KeySpec& spec, const YAML::Node& node, const std::string& label,
-                     const SourceLocation& where) const {
-    double value = 0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
-      throw_at(where, fmt::format("{}: expected a number, got {}", label, describe(node)));
+  ConfigNode number(const KeySpec& spec, const ConfigNode& node, const std::string& label) const {
+    const std::optional<double> value = node.is_scalar() ? node.to_double() : std::nullopt;
+    if (!value || !std::isfinite(*value)) {
+      throw_at(node.mark(), fmt::format("{}: expected a number, got {}", label, describe(node)));
     }
-    if (value < spec.min || value > spec.max) {
-      throw_at(where, fmt::format("{} = {} is out of range {}", label, node.Scalar(),
-                                  range_text(spec.min, spec.max)));
+    if (*value < spec.min || *value > spec.max) {
+      throw_at(node.mark(), fmt::format("{} = {} is out of range {}", label, node.text(),
+                                        range_text(spec.min, spec.max)));
     }
-    return format_number(value);
+    return ConfigNode::scalar(format_number(*value));
   }
 
-  YAML::Node pair(const KeySpec& spec, const YAML::Node& node, const std::string& label,
-                  const std::string& loc_key) const {
-    if (!node.IsSequence() || node.size() != 2 || !node[0].IsScalar() || !node[1].IsScalar()) {
-      throw_at(config_.location(loc_key),
-               fmt::format("{}: expected [x, y], got {}", label, describe(node)));
+  ConfigNode pair(const KeySpec& spec, const ConfigNode& node, const std::string& label) const {
+    if (!node.is_sequence() || node.size() != 2 || !node.items()[0].is_scalar() ||
+        !node.items()[1].is_scalar()) {
+      throw_at(node.mark(), fmt::format("{}: expected [x, y], got {}", label, describe(node)));
     }
-    YAML::Node out(YAML::NodeType::Sequence);
+    ConfigNode out = ConfigNode::sequence();
     for (std::size_t i = 0; i < 2; ++i) {
-      const std::string item_key = fmt::format("{}[{}]", loc_key, i);
-      out.push_back(
-          number(spec, node[i], fmt::format("{}[{}]", label, i), config_.location(item_key)));
+      out.push_back(number(spec, node.items()[i], fmt::format("{}[{}]", label, i)));
     }
     return out;
   }
 
-  YAML::Node animated(const KeySpec& spec, const YAML::Node& node, const std::string& rel,
+  ConfigNode animated(const KeySpec& spec, const ConfigNode& node, const std::string& key,
                       bool vec2) const {
-    const std::string key = full(rel);
-    if (!node.IsSequence() || node.size() == 0) {
-      throw_at(config_.location(key),
+    if (!node.is_sequence() || node.size() == 0) {
+      throw_at(node.mark(),
                fmt::format("{}: expected {}, got {}", key, kind_text(spec.kind), describe(node)));
     }
-    YAML::Node out(YAML::NodeType::Sequence);
+    ConfigNode out = ConfigNode::sequence();
     double previous_frame = 0;
     for (std::size_t k = 0; k < node.size(); ++k) {
-      const YAML::Node item = node[k];
-      const std::string item_key = fmt::format("{}[{}]", key, k);
-      if (!item.IsSequence() || item.size() != 2 || !item[0].IsScalar()) {
-        throw_at(config_.location(item_key), fmt::format("{}: expected {}, got {} as key {}", key,
-                                                         kind_text(spec.kind), describe(item), k));
+      const ConfigNode& item = node.items()[k];
+      if (!item.is_sequence() || item.size() != 2 || !item.items()[0].is_scalar()) {
+        throw_at(item.mark(), fmt::format("{}: expected {}, got {} as key {}", key,
+                                          kind_text(spec.kind), describe(item), k));
       }
-      double frame = 0;
-      if (!YAML::convert<double>::decode(item[0], frame) || !std::isfinite(frame)) {
-        throw_at(config_.location(item_key + "[0]"),
-                 fmt::format("{}: expected a frame number, got {}", key, describe(item[0])));
+      const ConfigNode& frame_node = item.items()[0];
+      const std::optional<double> frame = frame_node.to_double();
+      if (!frame || !std::isfinite(*frame)) {
+        throw_at(frame_node.mark(),
+                 fmt::format("{}: expected a frame number, got {}", key, describe(frame_node)));
       }
-      if (k > 0 && !(frame > previous_frame)) {
-        throw_at(config_.location(item_key + "[0]"),
+      if (k > 0 && !(*frame > previous_frame)) {
+        throw_at(frame_node.mark(),
                  fmt::format("{}: key frames must increase, but frame {} follows frame {}", key,
-                             format_number(frame), format_number(previous_frame)));
+                             format_number(*frame), format_number(previous_frame)));
       }
-      previous_frame = frame;
-      const std::string label = fmt::format("{} at frame {}", key, format_number(frame));
-      YAML::Node out_key(YAML::NodeType::Sequence);
-      out_key.push_back(format_number(frame));
-      if (vec2) {
-        out_key.push_back(pair(spec, item[1], label, item_key + "[1]"));
-      } else {
-        out_key.push_back(number(spec, item[1], label, config_.location(item_key + "[1]")));
-      }
-      out.push_back(out_key);
+      previous_frame = *frame;
+      const std::string label = fmt::format("{} at frame {}", key, format_number(*frame));
+      ConfigNode out_key = ConfigNode::sequence();
+      out_key.push_back(ConfigNode::scalar(format_number(*frame)));
+      out_key.push_back(vec2 ? pair(spec, item.items()[1], label)
+                             : number(spec, item.items()[1], label));
+      out.push_back(std::move(out_key));
     }
     return out;
   }
 
-  YAML::Node list(const KeySpec& spec, const YAML::Node& node, const std::string& rel) const {
-    const std::string key = full(rel);
-    YAML::Node out(YAML::NodeType::Sequence);
-    if (node.IsNull()) return out;
-    if (!node.IsSequence()) {
-      fail(rel, fmt::format("{}: expected a list of maps, got {}", key, describe(node)));
+  ConfigNode list(const KeySpec& spec, const ConfigNode& node, const std::string& key) const {
+    ConfigNode out = ConfigNode::sequence();
+    if (node.is_null()) return out;
+    if (!node.is_sequence()) {
+      throw_at(node.mark(),
+               fmt::format("{}: expected a list of maps, got {}", key, describe(node)));
     }
-    const Schema* item_schema = schema_.item_schema(spec.key);
+    const Resolver items(*schema_.item_schema(spec.key), config_);
+    out.items().reserve(node.size());
+    std::string item_key;
     for (std::size_t i = 0; i < node.size(); ++i) {
-      const std::string item_key = fmt::format("{}[{}]", key, i);
-      if (!node[i].IsMap()) {
-        throw_at(config_.location(item_key),
-                 fmt::format("{}: expected a map of keys, got {}", item_key, describe(node[i])));
+      item_key = key;
+      item_key += '[';
+      item_key += std::to_string(i);
+      item_key += ']';
+      const ConfigNode& item = node.items()[i];
+      if (!item.is_map()) {
+        throw_at(item.mark(),
+                 fmt::format("{}: expected a map of keys, got {}", item_key, describe(item)));
       }
-      out.push_back(Resolver(*item_schema, config_, item_key).resolve(node[i]));
+      out.push_back(items.resolve(item, item_key));
     }
     return out;
   }
 
-  // The checked, normalised value of one key (null: leave it absent).
-  YAML::Node check(const KeySpec& spec, const YAML::Node& node, const std::string& rel) const {
-    const std::string key = full(rel);
-    const SourceLocation where = config_.location(key);
-    const bool optional = !spec.default_value || spec.default_value.IsNull();
-    if ((!node || node.IsNull()) && spec.kind != ValueKind::List) {
-      if (optional) return YAML::Node();
-      throw_at(where, fmt::format("{}: expected {}, got nothing", key, kind_text(spec.kind)));
+  // The checked, normalised value of one key (null: an optional key given no value).
+  ConfigNode check(const KeySpec& spec, const ConfigNode& node, const std::string& rel,
+                   const std::string& prefix) const {
+    const std::string key = full(prefix, rel);
+    if (node.is_null() && spec.kind != ValueKind::List) {
+      if (spec.default_value.is_null()) return ConfigNode::null();
+      throw_at(node.mark(), fmt::format("{}: expected {}, got nothing", key, kind_text(spec.kind)));
     }
     switch (spec.kind) {
       case ValueKind::Number:
-        return YAML::Node(number(spec, node, key, where));
+        return number(spec, node, key);
       case ValueKind::Integer: {
-        long long value = 0;
-        if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value)) {
-          throw_at(where, fmt::format("{}: expected an integer, got {}", key, describe(node)));
+        const std::optional<long long> value = node.is_scalar() ? node.to_integer() : std::nullopt;
+        if (!value) {
+          throw_at(node.mark(),
+                   fmt::format("{}: expected an integer, got {}", key, describe(node)));
         }
-        if (static_cast<double>(value) < spec.min || static_cast<double>(value) > spec.max) {
-          throw_at(where, fmt::format("{} = {} is out of range {}", key, node.Scalar(),
-                                      range_text(spec.min, spec.max)));
+        if (static_cast<double>(*value) < spec.min || static_cast<double>(*value) > spec.max) {
+          throw_at(node.mark(), fmt::format("{} = {} is out of range {}", key, node.text(),
+                                            range_text(spec.min, spec.max)));
         }
-        return YAML::Node(std::to_string(value));
+        return ConfigNode::scalar(std::to_string(*value));
       }
       case ValueKind::Bool: {
-        bool value = false;
-        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-          throw_at(where, fmt::format("{}: expected true or false, got {}", key, describe(node)));
+        const std::optional<bool> value = node.to_bool();
+        if (!value) {
+          throw_at(node.mark(),
+                   fmt::format("{}: expected true or false, got {}", key, describe(node)));
         }
-        return YAML::Node(value ? "true" : "false");
+        return ConfigNode::scalar(*value ? "true" : "false");
       }
       case ValueKind::String: {
-        if (!node.IsScalar()) {
-          throw_at(where, fmt::format("{}: expected a string, got {}", key, describe(node)));
+        if (!node.is_scalar()) {
+          throw_at(node.mark(), fmt::format("{}: expected a string, got {}", key, describe(node)));
         }
-        const std::string& value = node.Scalar();
+        const std::string& value = node.text();
         if (!spec.choices.empty() &&
             std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
           std::string message =
               fmt::format("{} = '{}' is not one of: {}", key, value, fmt::join(spec.choices, ", "));
           const std::string best = nearest_name(value, spec.choices);
           if (!best.empty()) message += fmt::format("; did you mean '{}'?", best);
-          throw_at(where, message);
+          throw_at(node.mark(), message);
         }
-        return YAML::Node(value);
+        return ConfigNode::scalar(value, false);
       }
       case ValueKind::Vec2:
-        return pair(spec, node, key, key);
+        return pair(spec, node, key);
       case ValueKind::Animated:
-        if (node.IsScalar()) return YAML::Node(number(spec, node, key, where));
-        return animated(spec, node, rel, false);
+        if (node.is_scalar()) return number(spec, node, key);
+        return animated(spec, node, key, false);
       case ValueKind::AnimatedVec2:
-        if (node.IsSequence() && node.size() == 2 && node[0].IsScalar() && node[1].IsScalar()) {
-          return pair(spec, node, key, key);
+        if (node.is_sequence() && node.size() == 2 && node.items()[0].is_scalar() &&
+            node.items()[1].is_scalar()) {
+          return pair(spec, node, key);
         }
-        return animated(spec, node, rel, true);
+        return animated(spec, node, key, true);
       case ValueKind::List:
-        return list(spec, node, rel);
+        return list(spec, node, key);
     }
-    return YAML::Node();
+    return ConfigNode::null();
   }
 
   const Schema& schema_;
   const Config& config_;
-  std::string path_prefix_;
   std::set<std::string> groups_;
-  std::set<std::string> seen_;
 };
 
-YAML::Node number_node(double v) {
-  return YAML::Node(format_number(v));
+ConfigNode number_node(double v) {
+  return ConfigNode::scalar(format_number(v));
 }
 
-YAML::Node pair_node(const std::pair<double, double>& v) {
-  YAML::Node node(YAML::NodeType::Sequence);
-  node.push_back(format_number(v.first));
-  node.push_back(format_number(v.second));
+ConfigNode pair_node(const std::pair<double, double>& v) {
+  ConfigNode node = ConfigNode::sequence();
+  node.push_back(number_node(v.first));
+  node.push_back(number_node(v.second));
   return node;
 }
 
@@ -356,7 +357,7 @@ Schema& Schema::integer(const std::string& key, long long default_value, long lo
                         long long max, const std::string& help) {
   return add({key,
               ValueKind::Integer,
-              YAML::Node(std::to_string(default_value)),
+              ConfigNode::scalar(std::to_string(default_value)),
               static_cast<double>(min),
               static_cast<double>(max),
               {},
@@ -364,23 +365,25 @@ Schema& Schema::integer(const std::string& key, long long default_value, long lo
 }
 
 Schema& Schema::boolean(const std::string& key, bool default_value, const std::string& help) {
-  return add({key, ValueKind::Bool, YAML::Node(default_value ? "true" : "false"), 0, 1, {}, help});
+  return add(
+      {key, ValueKind::Bool, ConfigNode::scalar(default_value ? "true" : "false"), 0, 1, {}, help});
 }
 
 Schema& Schema::string(const std::string& key, const std::string& default_value,
                        std::vector<std::string> choices, const std::string& help) {
-  return add({key, ValueKind::String, YAML::Node(default_value), 0, 0, std::move(choices), help});
+  return add({key, ValueKind::String, ConfigNode::scalar(default_value, false), 0, 0,
+              std::move(choices), help});
 }
 
 Schema& Schema::optional_string(const std::string& key, const std::string& help) {
-  return add({key, ValueKind::String, YAML::Node(), 0, 0, {}, help});
+  return add({key, ValueKind::String, ConfigNode(), 0, 0, {}, help});
 }
 
 Schema& Schema::vec2(const std::string& key, std::optional<std::pair<double, double>> default_value,
                      double min, double max, const std::string& help) {
   return add({key,
               ValueKind::Vec2,
-              default_value ? pair_node(*default_value) : YAML::Node(),
+              default_value ? pair_node(*default_value) : ConfigNode(),
               min,
               max,
               {},
@@ -395,11 +398,11 @@ Schema& Schema::animated(const std::string& key, double default_value, double mi
 Schema& Schema::animated_vec2(const std::string& key, std::optional<std::pair<double, double>> dflt,
                               double min, double max, const std::string& help) {
   return add(
-      {key, ValueKind::AnimatedVec2, dflt ? pair_node(*dflt) : YAML::Node(), min, max, {}, help});
+      {key, ValueKind::AnimatedVec2, dflt ? pair_node(*dflt) : ConfigNode(), min, max, {}, help});
 }
 
 Schema& Schema::list(const std::string& key, Schema item, const std::string& help) {
-  add({key, ValueKind::List, YAML::Node(YAML::NodeType::Sequence), 0, 0, {}, help});
+  add({key, ValueKind::List, ConfigNode::sequence(), 0, 0, {}, help});
   items_.insert_or_assign(key, std::move(item));
   return *this;
 }
@@ -416,8 +419,8 @@ Schema& Schema::add(KeySpec spec) {
   }
   if ((spec.kind == ValueKind::Number || spec.kind == ValueKind::Animated ||
        spec.kind == ValueKind::Integer) &&
-      spec.default_value) {
-    const double v = spec.default_value.as<double>();
+      !spec.default_value.is_null()) {
+    const double v = spec.default_value.to_double().value_or(0);
     if (v < spec.min || v > spec.max) {
       throw std::logic_error(
           fmt::format("config schema: default of '{}' is outside its range", spec.key));
@@ -440,7 +443,9 @@ const Schema* Schema::item_schema(const std::string& list_key) const {
 
 ResolvedConfig Schema::resolve(const Config& config) const {
   ResolvedConfig resolved;
-  resolved.tree_ = Resolver(*this, config, "").resolve(config.root());
+  resolved.root_ =
+      std::make_shared<const ConfigNode>(Resolver(*this, config).resolve(config.root(), ""));
+  resolved.tree_ = resolved.root_.get();
   return resolved;
 }
 
