@@ -97,29 +97,26 @@ std::string points_csv(const sim::Simulation& sim) {
   return fmt::to_string(out);
 }
 
-nlohmann::json yaml_to_json(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map: {
+// The resolved tree as JSON: plain scalars that read as numbers or booleans become those, strings
+// (quoted, or of string keys) stay strings.
+nlohmann::json yaml_to_json(const core::ConfigNode& node) {
+  switch (node.type()) {
+    case core::ConfigNode::Type::Map: {
       nlohmann::json j = nlohmann::json::object();
-      for (auto it = node.begin(); it != node.end(); ++it) {
-        j[it->first.Scalar()] = yaml_to_json(it->second);
-      }
+      for (const auto& entry : node.entries()) j[entry.key] = yaml_to_json(entry.value);
       return j;
     }
-    case YAML::NodeType::Sequence: {
+    case core::ConfigNode::Type::Sequence: {
       nlohmann::json j = nlohmann::json::array();
-      for (const auto& item : node) j.push_back(yaml_to_json(item));
+      for (const auto& item : node.items()) j.push_back(yaml_to_json(item));
       return j;
     }
-    case YAML::NodeType::Scalar: {
-      const std::string& s = node.Scalar();
-      double v = 0;
-      if (s != "true" && s != "false" && YAML::convert<double>::decode(node, v)) {
-        long long i = 0;
-        if (YAML::convert<long long>::decode(node, i)) return i;
-        return v;
-      }
+    case core::ConfigNode::Type::Scalar: {
+      const std::string& s = node.text();
+      if (!node.plain()) return s;
       if (s == "true" || s == "false") return s == "true";
+      if (const auto i = node.to_integer()) return *i;
+      if (const auto v = node.to_double()) return *v;
       return s;
     }
     default:

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <unordered_set>
@@ -221,6 +222,7 @@ class TreeBuilder {
   struct Frame {
     ConfigNode node;
     std::string anchor;
+    std::vector<ConfigNode::Entry> entries;  // a map's, moved into it when it closes
     bool have_key = false;
     std::string key;
     NodeMark key_mark;
@@ -273,10 +275,11 @@ class TreeBuilder {
   }
 
   void check_duplicate(Frame& frame) const {
-    auto& entries = frame.node.entries();
+    auto& entries = frame.entries;
+    const auto same_key = [&](const ConfigNode::Entry& entry) { return entry.key == frame.key; };
     bool duplicate = false;
     if (entries.size() < 16) {
-      duplicate = frame.node.find(frame.key) != nullptr;
+      duplicate = std::any_of(entries.begin(), entries.end(), same_key);
     } else {
       if (frame.keys.empty()) {
         for (const auto& entry : entries) frame.keys.insert(entry.key);
@@ -284,8 +287,7 @@ class TreeBuilder {
       duplicate = !frame.keys.insert(frame.key).second;
     }
     if (!duplicate) return;
-    const auto first = std::find_if(entries.begin(), entries.end(),
-                                    [&](const auto& entry) { return entry.key == frame.key; });
+    const auto first = std::find_if(entries.begin(), entries.end(), same_key);
     const std::string path = open_path();
     fail(frame.key_mark,
          fmt::format("duplicate key '{}{}{}' (first at {}:{}:{})", path, path.empty() ? "" : ".",
@@ -314,7 +316,7 @@ class TreeBuilder {
       top.have_key = true;
     } else {
       check_duplicate(top);
-      top.node.entries().push_back({std::move(top.key), top.key_mark, std::move(node)});
+      top.entries.push_back({std::move(top.key), top.key_mark, std::move(node)});
       top.key.clear();
       top.have_key = false;
     }
@@ -324,6 +326,10 @@ class TreeBuilder {
     Frame frame;
     frame.node = std::move(node);
     frame.anchor = anchor_of(anchor);
+    if (frame.node.is_map() && !spare_.empty()) {
+      frame.entries = std::move(spare_.back());
+      spare_.pop_back();
+    }
     stack_.push_back(std::move(frame));
   }
 
@@ -352,6 +358,13 @@ class TreeBuilder {
       case YAML_MAPPING_END_EVENT: {
         Frame frame = std::move(stack_.back());
         stack_.pop_back();
+        if (frame.node.is_map()) {  // sized exactly: a scene's 100k drops are small maps
+          auto& entries = frame.node.entries();
+          entries.reserve(frame.entries.size());
+          std::move(frame.entries.begin(), frame.entries.end(), std::back_inserter(entries));
+          frame.entries.clear();
+          spare_.push_back(std::move(frame.entries));
+        }
         add(std::move(frame.node), frame.anchor);
         break;
       }
@@ -381,6 +394,7 @@ class TreeBuilder {
   const std::string& name_;
   int file_;
   std::vector<Frame> stack_;
+  std::vector<std::vector<ConfigNode::Entry>> spare_;  // emptied entry buffers, for reuse
   ConfigNode root_;
   bool done_ = false;
   std::map<std::string, std::pair<ConfigNode, std::size_t>> anchors_;

@@ -103,6 +103,7 @@ class Resolver {
   // `prefix`: the dotted key of the list item being resolved ("" for a whole config).
   ConfigNode resolve(const ConfigNode& node, const std::string& prefix) const {
     ConfigNode out = ConfigNode::map();
+    if (!prefix.empty()) out.entries().reserve(schema_.keys().size());  // a list item
     std::vector<bool> seen(schema_.keys().size(), false);
     walk(node, "", prefix, out, seen);
     for (std::size_t i = 0; i < schema_.keys().size(); ++i) {
@@ -270,6 +271,12 @@ class Resolver {
   // The checked, normalised value of one key (null: an optional key given no value).
   ConfigNode check(const KeySpec& spec, const ConfigNode& node, const std::string& rel,
                    const std::string& prefix) const {
+    if (spec.kind == ValueKind::Number && node.is_scalar()) {  // the common case, no names built
+      const std::optional<double> v = node.to_double();
+      if (v && std::isfinite(*v) && *v >= spec.min && *v <= spec.max) {
+        return ConfigNode::scalar(format_number(*v));
+      }
+    }
     const std::string key = full(prefix, rel);
     if (node.is_null() && spec.kind != ValueKind::List) {
       if (spec.default_value.is_null()) return ConfigNode::null();

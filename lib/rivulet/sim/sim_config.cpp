@@ -187,38 +187,29 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
 
   // The drops straight from the resolved tree: a scripted scene may hold 100k of them.
-  const YAML::Node tree = c.tree();
-  const YAML::Node items = tree["drops"];
-  const YAML::Node root = source ? source->root() : YAML::Node();
-  const YAML::Node given = root.IsMap() ? root["drops"] : YAML::Node();
-  const bool check = given && given.IsSequence();
-  auto given_it = check ? given.begin() : YAML::const_iterator();
-  std::size_t k = 0;
-  for (auto it = items ? items.begin() : YAML::const_iterator(); items && it != items.end();
-       ++it, ++k) {
-    if (check) {  // iterate the item's keys once (yaml-cpp's lookups by key are linear)
-      int seen = 0;
-      for (auto kv = given_it->begin(); kv != given_it->end(); ++kv) {
-        const std::string& key = kv->first.Scalar();
-        seen |= key == "x_m" ? 1 : key == "y_m" ? 2 : key == "volume_ul" ? 4 : 0;
-      }
-      for (const auto& [bit, key] : {std::pair{1, "x_m"}, {2, "y_m"}, {4, "volume_ul"}}) {
-        if (!(seen & bit)) {
+  const core::ConfigNode* items = c.tree().find("drops");
+  const core::ConfigNode* given = source ? source->root().find("drops") : nullptr;
+  const bool check = given && given->is_sequence();
+  if (!items) return p;
+  p.drops.reserve(items->size());
+  for (std::size_t k = 0; k < items->size(); ++k) {
+    if (check && k < given->size()) {
+      const core::ConfigNode& item = given->items()[k];
+      for (const char* key : {"x_m", "y_m", "volume_ul"}) {
+        if (!item.find(key)) {
           fail(source, fmt::format("drops[{}]", k),
                fmt::format("drops[{}].{} is required", k, key));
         }
       }
-      ++given_it;
     }
     ScriptedDrop d;
-    for (auto kv = it->begin(); kv != it->end(); ++kv) {
-      const std::string& key = kv->first.Scalar();
-      const double v = kv->second.as<double>();
-      if (key == "x_m") d.x_m = v;
-      if (key == "y_m") d.y_m = v;
-      if (key == "volume_ul") d.volume_m3 = v * 1e-9;
-      if (key == "vx_m_s") d.vx_m_s = v;
-      if (key == "vy_m_s") d.vy_m_s = v;
+    for (const auto& entry : items->items()[k].entries()) {
+      const double v = entry.value.to_double().value_or(0);
+      if (entry.key == "x_m") d.x_m = v;
+      if (entry.key == "y_m") d.y_m = v;
+      if (entry.key == "volume_ul") d.volume_m3 = v * 1e-9;
+      if (entry.key == "vx_m_s") d.vx_m_s = v;
+      if (entry.key == "vy_m_s") d.vy_m_s = v;
     }
     p.drops.push_back(d);
   }
