@@ -4,6 +4,7 @@
 // those of yaml-cpp 0.7's emitter, which wrote this text before, so hashes of earlier configs
 // hold (tests/core/config_emit_test.cpp pins them).
 #include <algorithm>
+#include <deque>
 
 #include <fmt/format.h>
 
@@ -143,10 +144,15 @@ void write_flow(std::string& out, const ConfigNode& node) {
   }
 }
 
-void write_block(std::string& out, const ConfigNode& node, int indent, bool inline_first);
+// Sorted views of the maps being written, one buffer per depth (no allocation per list item).
+using SortBuffers = std::deque<std::vector<const ConfigNode::Entry*>>;  // references stay valid
+
+void write_block(std::string& out, const ConfigNode& node, int indent, bool inline_first,
+                 SortBuffers& buffers);
 
 // A value after "key:" or "-": on the same line when it is flow, else on the next lines.
-void write_value(std::string& out, const ConfigNode& value, int indent, bool after_dash) {
+void write_value(std::string& out, const ConfigNode& value, int indent, bool after_dash,
+                 SortBuffers& buffers) {
   if (value.is_map() && value.size() == 0 && !after_dash) {
     out += '\n';
     out.append(static_cast<std::size_t>(indent), ' ');
@@ -161,19 +167,22 @@ void write_value(std::string& out, const ConfigNode& value, int indent, bool aft
     out += '\n';
   } else if (after_dash && value.is_map()) {
     out += ' ';
-    write_block(out, value, indent, true);
+    write_block(out, value, indent, true, buffers);
   } else {
     out += '\n';
-    write_block(out, value, indent, false);
+    write_block(out, value, indent, false, buffers);
   }
 }
 
 // A block map or block list at `indent`; `inline_first`: its first line follows a "- ".
-void write_block(std::string& out, const ConfigNode& node, int indent, bool inline_first) {
+void write_block(std::string& out, const ConfigNode& node, int indent, bool inline_first,
+                 SortBuffers& buffers) {
   const auto pad = static_cast<std::size_t>(indent);
   if (node.is_map()) {
-    std::vector<const ConfigNode::Entry*> sorted;
-    sorted.reserve(node.entries().size());
+    const auto depth = static_cast<std::size_t>(indent / 2);
+    if (buffers.size() <= depth) buffers.resize(depth + 1);
+    std::vector<const ConfigNode::Entry*>& sorted = buffers[depth];
+    sorted.clear();
     for (const auto& entry : node.entries()) sorted.push_back(&entry);
     std::sort(sorted.begin(), sorted.end(),
               [](const auto* a, const auto* b) { return a->key < b->key; });
@@ -181,13 +190,13 @@ void write_block(std::string& out, const ConfigNode& node, int indent, bool inli
       if (i > 0 || !inline_first) out.append(pad, ' ');
       write_scalar(out, sorted[i]->key, false);
       out += ':';
-      write_value(out, sorted[i]->value, indent + 2, false);
+      write_value(out, sorted[i]->value, indent + 2, false, buffers);
     }
   } else {
     for (std::size_t i = 0; i < node.items().size(); ++i) {
       if (i > 0 || !inline_first) out.append(pad, ' ');
       out += '-';
-      write_value(out, node.items()[i], indent + 2, true);
+      write_value(out, node.items()[i], indent + 2, true, buffers);
     }
   }
 }
@@ -196,8 +205,9 @@ void write_block(std::string& out, const ConfigNode& node, int indent, bool inli
 
 std::string emit_yaml(const ConfigNode& root) {
   std::string out;
+  SortBuffers buffers;
   if (is_block(root)) {
-    write_block(out, root, 0, false);
+    write_block(out, root, 0, false, buffers);
   } else if (root.is_scalar()) {
     write_scalar(out, root.text(), false);
     out += '\n';

@@ -20,7 +20,7 @@ namespace rivulet::core {
 ConfigNode ConfigNode::scalar(std::string text, bool plain, NodeMark mark) {
   ConfigNode node;
   node.type_ = Type::Scalar;
-  node.text_ = std::move(text);
+  node.data_ = std::move(text);
   node.plain_ = plain;
   node.mark_ = mark;
   return node;
@@ -29,6 +29,7 @@ ConfigNode ConfigNode::scalar(std::string text, bool plain, NodeMark mark) {
 ConfigNode ConfigNode::map(NodeMark mark) {
   ConfigNode node;
   node.type_ = Type::Map;
+  node.data_.emplace<std::vector<Entry>>();
   node.mark_ = mark;
   return node;
 }
@@ -36,6 +37,7 @@ ConfigNode ConfigNode::map(NodeMark mark) {
 ConfigNode ConfigNode::sequence(NodeMark mark) {
   ConfigNode node;
   node.type_ = Type::Sequence;
+  node.data_.emplace<std::vector<ConfigNode>>();
   node.mark_ = mark;
   return node;
 }
@@ -44,6 +46,41 @@ ConfigNode ConfigNode::null(NodeMark mark) {
   ConfigNode node;
   node.mark_ = mark;
   return node;
+}
+
+namespace {
+
+const std::string kNoText;
+const std::vector<ConfigNode::Entry> kNoEntries;
+const std::vector<ConfigNode> kNoItems;
+
+}  // namespace
+
+const std::string& ConfigNode::text() const {
+  const auto* text = std::get_if<std::string>(&data_);
+  return text ? *text : kNoText;
+}
+
+const std::vector<ConfigNode::Entry>& ConfigNode::entries() const {
+  const auto* entries = std::get_if<std::vector<Entry>>(&data_);
+  return entries ? *entries : kNoEntries;
+}
+
+std::vector<ConfigNode::Entry>& ConfigNode::entries() {
+  if (!std::holds_alternative<std::vector<Entry>>(data_)) data_.emplace<std::vector<Entry>>();
+  return std::get<std::vector<Entry>>(data_);
+}
+
+const std::vector<ConfigNode>& ConfigNode::items() const {
+  const auto* items = std::get_if<std::vector<ConfigNode>>(&data_);
+  return items ? *items : kNoItems;
+}
+
+std::vector<ConfigNode>& ConfigNode::items() {
+  if (!std::holds_alternative<std::vector<ConfigNode>>(data_)) {
+    data_.emplace<std::vector<ConfigNode>>();
+  }
+  return std::get<std::vector<ConfigNode>>(data_);
 }
 
 namespace {
@@ -79,7 +116,7 @@ bool flexible_case_equal(std::string_view text, std::string_view lower) {
 
 std::optional<double> ConfigNode::to_double() const {
   if (type_ != Type::Scalar) return std::nullopt;
-  std::string_view s = trimmed(text_);
+  std::string_view s = trimmed(text());
   bool negative = false;
   std::string_view body = s;
   if (!body.empty() && (body[0] == '+' || body[0] == '-')) {
@@ -102,7 +139,7 @@ std::optional<double> ConfigNode::to_double() const {
 
 std::optional<long long> ConfigNode::to_integer() const {
   if (type_ != Type::Scalar) return std::nullopt;
-  std::string_view s = trimmed(text_);
+  std::string_view s = trimmed(text());
   bool negative = false;
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
     negative = s[0] == '-';
@@ -130,14 +167,14 @@ std::optional<bool> ConfigNode::to_bool() const {
   static constexpr std::string_view names[][2] = {
       {"true", "false"}, {"yes", "no"}, {"on", "off"}, {"y", "n"}};
   for (const auto& pair : names) {
-    if (flexible_case_equal(text_, pair[0])) return true;
-    if (flexible_case_equal(text_, pair[1])) return false;
+    if (flexible_case_equal(text(), pair[0])) return true;
+    if (flexible_case_equal(text(), pair[1])) return false;
   }
   return std::nullopt;
 }
 
 const ConfigNode* ConfigNode::find(std::string_view key) const {
-  for (const Entry& entry : entries_) {
+  for (const Entry& entry : entries()) {
     if (entry.key == key) return &entry.value;
   }
   return nullptr;
@@ -148,38 +185,43 @@ ConfigNode* ConfigNode::find(std::string_view key) {
 }
 
 ConfigNode& ConfigNode::set(std::string key, ConfigNode value, NodeMark key_mark) {
-  for (Entry& entry : entries_) {
+  for (Entry& entry : entries()) {
     if (entry.key == key) {
       entry.key_mark = key_mark;
       entry.value = std::move(value);
       return entry.value;
     }
   }
-  entries_.push_back({std::move(key), key_mark, std::move(value)});
-  return entries_.back().value;
+  entries().push_back({std::move(key), key_mark, std::move(value)});
+  return entries().back().value;
 }
 
 bool ConfigNode::erase(std::string_view key) {
-  const auto it = std::find_if(entries_.begin(), entries_.end(),
-                               [&](const Entry& entry) { return entry.key == key; });
-  if (it == entries_.end()) return false;
-  entries_.erase(it);
+  auto& list = entries();
+  const auto it =
+      std::find_if(list.begin(), list.end(), [&](const Entry& entry) { return entry.key == key; });
+  if (it == list.end()) return false;
+  list.erase(it);
   return true;
 }
 
 std::size_t ConfigNode::size() const {
-  if (type_ == Type::Map) return entries_.size();
-  if (type_ == Type::Sequence) return items_.size();
+  if (type_ == Type::Map) return entries().size();
+  if (type_ == Type::Sequence) return items().size();
   return 0;
 }
 
 void ConfigNode::mark_all(const NodeMark& mark) {
   mark_ = mark;
-  for (Entry& entry : entries_) {
-    entry.key_mark = mark;
-    entry.value.mark_all(mark);
+  if (type_ == Type::Map) {
+    for (Entry& entry : entries()) {
+      entry.key_mark = mark;
+      entry.value.mark_all(mark);
+    }
   }
-  for (ConfigNode& item : items_) item.mark_all(mark);
+  if (type_ == Type::Sequence) {
+    for (ConfigNode& item : items()) item.mark_all(mark);
+  }
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "rivulet/core/error.h"
@@ -47,7 +48,7 @@ class ConfigNode {
   void set_mark(const NodeMark& mark) { mark_ = mark; }
 
   /// A scalar's text ("" for other nodes).
-  const std::string& text() const { return text_; }
+  const std::string& text() const;
   /// True for a scalar written without quotes or tag: one whose text may read as a number.
   bool plain() const { return plain_; }
   /// A scalar read as a number: decimal or exponent notation (`90`, `+1.5`, `9e1`), or `.inf`,
@@ -59,8 +60,8 @@ class ConfigNode {
   std::optional<bool> to_bool() const;
 
   /// A map's entries, in the order written.
-  const std::vector<Entry>& entries() const { return entries_; }
-  std::vector<Entry>& entries() { return entries_; }
+  const std::vector<Entry>& entries() const;
+  std::vector<Entry>& entries();
   /// The value of a map's key, or nullptr (also for other nodes).
   const ConfigNode* find(std::string_view key) const;
   ConfigNode* find(std::string_view key);
@@ -70,9 +71,9 @@ class ConfigNode {
   bool erase(std::string_view key);
 
   /// A sequence's items.
-  const std::vector<ConfigNode>& items() const { return items_; }
-  std::vector<ConfigNode>& items() { return items_; }
-  void push_back(ConfigNode item) { items_.push_back(std::move(item)); }
+  const std::vector<ConfigNode>& items() const;
+  std::vector<ConfigNode>& items();
+  void push_back(ConfigNode item) { items().push_back(std::move(item)); }
   /// Entries of a map, items of a sequence, else 0.
   std::size_t size() const;
 
@@ -83,9 +84,9 @@ class ConfigNode {
   Type type_ = Type::Null;
   bool plain_ = true;
   NodeMark mark_;
-  std::string text_;
-  std::vector<Entry> entries_;
-  std::vector<ConfigNode> items_;
+  // A scalar's text, a map's entries or a sequence's items: a 56-byte node, where a scene of
+  // 100k drops holds a million of them.
+  std::variant<std::string, std::vector<Entry>, std::vector<ConfigNode>> data_;
 };
 
 /// One key of a map and its value.

@@ -3,6 +3,7 @@
 // suggested, defaults filled in).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 
@@ -104,17 +105,35 @@ class Resolver {
   ConfigNode resolve(const ConfigNode& node, const std::string& prefix) const {
     ConfigNode out = ConfigNode::map();
     if (!prefix.empty()) out.entries().reserve(schema_.keys().size());  // a list item
-    std::vector<bool> seen(schema_.keys().size(), false);
+    Seen seen(schema_.keys().size());
     walk(node, "", prefix, out, seen);
     for (std::size_t i = 0; i < schema_.keys().size(); ++i) {
       const KeySpec& spec = schema_.keys()[i];
-      if (seen[i] || spec.default_value.is_null()) continue;
+      if (seen.has(i) || spec.default_value.is_null()) continue;
       set_path(out, spec.key, spec.default_value);
     }
     return out;
   }
 
  private:
+  // Which keys of the schema a map gave (no allocation for up to 64 keys: one per list item).
+  class Seen {
+   public:
+    explicit Seen(std::size_t n) : many_(n > 64 ? n : 0, false) {}
+    void add(std::size_t i) {
+      if (many_.empty()) {
+        few_ |= std::uint64_t{1} << i;
+      } else {
+        many_[i] = true;
+      }
+    }
+    bool has(std::size_t i) const { return many_.empty() ? (few_ >> i) & 1 : many_[i]; }
+
+   private:
+    std::uint64_t few_ = 0;
+    std::vector<bool> many_;
+  };
+
   static std::string full(const std::string& prefix, const std::string& rel) {
     if (prefix.empty()) return rel;
     return rel.empty() ? prefix : prefix + "." + rel;
@@ -126,12 +145,12 @@ class Resolver {
   }
 
   void walk(const ConfigNode& node, const std::string& rel_prefix, const std::string& prefix,
-            ConfigNode& out, std::vector<bool>& seen) const {
+            ConfigNode& out, Seen& seen) const {
     for (const auto& entry : node.entries()) {
       const std::string rel = join_key(rel_prefix, entry.key);
       const std::size_t index = find(rel);
       if (index < schema_.keys().size()) {
-        seen[index] = true;
+        seen.add(index);
         set_path(out, rel, check(schema_.keys()[index], entry.value, rel, prefix));
       } else if (groups_.count(rel)) {
         if (entry.value.is_null()) continue;
