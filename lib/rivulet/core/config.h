@@ -149,7 +149,7 @@ class ResolvedConfig {
   /// 16 hex digits of FNV-1a 64 over to_yaml().
   std::string hash() const;
   /// The resolved tree (numbers in canonical text; strings as non-plain scalars).
-  const ConfigNode& tree() const { return *tree_; }
+  const ConfigNode& tree() const;
 
  private:
   std::shared_ptr<const ConfigNode> root_;  ///< shared by the items that list() returns

@@ -128,24 +128,29 @@ const ConfigNode& required(const ConfigNode& tree, const std::string& key) {
 
 }  // namespace
 
+const ConfigNode& ResolvedConfig::tree() const {
+  static const ConfigNode empty = ConfigNode::map();  // a default-constructed ResolvedConfig
+  return tree_ ? *tree_ : empty;
+}
+
 double ResolvedConfig::number(const std::string& key) const {
-  return to_double(required(*tree_, key), key);
+  return to_double(required(tree(), key), key);
 }
 
 long long ResolvedConfig::integer(const std::string& key) const {
-  const std::optional<long long> value = required(*tree_, key).to_integer();
+  const std::optional<long long> value = required(tree(), key).to_integer();
   if (!value) throw std::logic_error(fmt::format("config key '{}' is not an integer", key));
   return *value;
 }
 
 bool ResolvedConfig::boolean(const std::string& key) const {
-  const std::optional<bool> value = required(*tree_, key).to_bool();
+  const std::optional<bool> value = required(tree(), key).to_bool();
   if (!value) throw std::logic_error(fmt::format("config key '{}' is not a boolean", key));
   return *value;
 }
 
 std::string ResolvedConfig::string(const std::string& key) const {
-  const ConfigNode& node = required(*tree_, key);
+  const ConfigNode& node = required(tree(), key);
   if (!node.is_scalar()) {
     throw std::logic_error(fmt::format("config key '{}' is not a string", key));
   }
@@ -153,16 +158,16 @@ std::string ResolvedConfig::string(const std::string& key) const {
 }
 
 bool ResolvedConfig::has(const std::string& key) const {
-  const ConfigNode* node = get_path(*tree_, key);
+  const ConfigNode* node = get_path(tree(), key);
   return node && !node->is_null();
 }
 
 std::pair<double, double> ResolvedConfig::vec2(const std::string& key) const {
-  return to_pair(required(*tree_, key), key);
+  return to_pair(required(tree(), key), key);
 }
 
 Animated ResolvedConfig::animated(const std::string& key) const {
-  const ConfigNode& node = required(*tree_, key);
+  const ConfigNode& node = required(tree(), key);
   if (node.is_scalar()) return Animated(to_double(node, key));
   std::vector<std::pair<double, double>> keys;
   for (const auto& item : node.items()) keys.push_back(to_pair(item, key));
@@ -170,7 +175,7 @@ Animated ResolvedConfig::animated(const std::string& key) const {
 }
 
 AnimatedVec2 ResolvedConfig::animated_vec2(const std::string& key) const {
-  const ConfigNode& node = required(*tree_, key);
+  const ConfigNode& node = required(tree(), key);
   if (node.is_sequence() && node.size() == 2 && node.items()[0].is_scalar()) {
     const auto [x, y] = to_pair(node, key);
     return AnimatedVec2(x, y);
@@ -189,7 +194,7 @@ AnimatedVec2 ResolvedConfig::animated_vec2(const std::string& key) const {
 }
 
 std::vector<ResolvedConfig> ResolvedConfig::list(const std::string& key) const {
-  const ConfigNode& node = required(*tree_, key);
+  const ConfigNode& node = required(tree(), key);
   if (!node.is_sequence()) {
     throw std::logic_error(fmt::format("config key '{}' is not a list", key));
   }
@@ -205,7 +210,7 @@ std::vector<ResolvedConfig> ResolvedConfig::list(const std::string& key) const {
 }
 
 std::string ResolvedConfig::to_yaml() const {
-  return config_detail::emit_yaml(*tree_);
+  return config_detail::emit_yaml(tree());
 }
 
 std::string ResolvedConfig::hash() const {
