@@ -22,11 +22,11 @@ function(rivulet_test_module name)
   # or slow: they get the label `long`, which the sanitizer run leaves out (ctest -LE long).
   gtest_discover_tests(rivulet_${name}_tests DISCOVERY_TIMEOUT 60
                        TEST_FILTER "-Long*:*.Long*"
-                       PROPERTIES ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0")
+                       PROPERTIES ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1")
   gtest_discover_tests(rivulet_${name}_tests DISCOVERY_TIMEOUT 60
                        TEST_FILTER "Long*:*.Long*"
                        PROPERTIES LABELS long
-                                  ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0")
+                                  ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1")
 endfunction()
 
 rivulet_test_module(core rivulet::core)
