@@ -89,13 +89,13 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
 }
 
 void check_writable(const std::string& path) {
-  const fs::path folder = fs::path(path).parent_path();
+  const std::string folder = folder_of(path);
   std::error_code ec;
-  if (!folder.empty() && !fs::is_directory(folder, ec)) {
+  if (!fs::is_directory(folder, ec)) {
     fs::create_directories(folder, ec);
     if (ec) {
-      throw IoError(fmt::format("cannot write '{}': cannot create folder '{}': {}", path,
-                                folder.string(), ec.message()));
+      throw IoError(fmt::format("cannot write '{}': cannot create folder '{}': {}", path, folder,
+                                ec.message()));
     }
   }
   AtomicFile probe(path);
