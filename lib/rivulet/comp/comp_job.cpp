@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <set>
 
@@ -303,6 +304,13 @@ std::vector<CompFrameReport> run_comp_job(
     report.output = out_pat.expand(frame);
     with_context(fmt::format("frame {}", frame), [&] {
       auto clock = std::chrono::steady_clock::now();
+      // OpenVDB reads a grid on one thread: read the frame's level set beside the plate and AOV
+      // reads. The future's destructor waits for it on every way out of this frame.
+      std::future<openvdb::FloatGrid::Ptr> droplets;
+      if (job.mode == CompMode::raytrace) {
+        droplets = std::async(std::launch::async, read_droplets_grid,
+                              core::FramePattern::parse(job.vdb).expand(frame));
+      }
       const std::string plate_path = plates.path_of(frame);
       io::Plate plate = plates.read(frame);
       const bool premultiplied = plate.has_alpha && plate.premultiplied;
@@ -371,8 +379,7 @@ std::vector<CompFrameReport> run_comp_job(
       std::unique_ptr<DropOptics> drop_optics;
       std::shared_ptr<DropletMesh> mesh;
       if (job.mode == CompMode::raytrace) {
-        const std::string vdb_path = core::FramePattern::parse(job.vdb).expand(frame);
-        const auto grid = read_droplets_grid(vdb_path);
+        const auto grid = droplets.get();
         const double face = header.drops_side == field::DropsFace::Far ? -glass.thickness_m : 0.0;
         mesh = std::make_shared<DropletMesh>(*grid, face);
         report.triangles = mesh->triangle_count();

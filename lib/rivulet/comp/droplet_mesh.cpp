@@ -92,41 +92,39 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
         }
       });
   const double on_glass = 0.5 * voxel;
-  auto keep = [&](unsigned a, unsigned b, unsigned c) {
-    for (unsigned v : {a, b, c}) {
-      if (std::abs(points[v].z() - glass_face_z) > on_glass) return true;
-    }
-    return false;
+  auto on_face = [&](unsigned v) { return std::abs(points[v].z() - glass_face_z) <= on_glass; };
+  // Embree takes the quads as they are and each triangle as a quad with its last vertex
+  // repeated (half the primitives of splitting the quads: a faster build and traversal).
+  quads_.reserve((tris.size() + quads.size()) * 4);
+  auto add = [&](unsigned a, unsigned b, unsigned c, unsigned d) {
+    if (on_face(a) && on_face(b) && on_face(c) && on_face(d)) return;
+    quads_.insert(quads_.end(), {a, b, c, d});
+    triangle_count_ += c == d ? 1 : 2;
   };
-  triangles_.reserve((tris.size() + 2 * quads.size()) * 3);
-  auto add = [&](unsigned a, unsigned b, unsigned c) {
-    if (!keep(a, b, c)) return;
-    triangles_.insert(triangles_.end(), {a, b, c});
-  };
-  for (const auto& t : tris) add(t[0], t[1], t[2]);
-  for (const auto& q : quads) {
-    add(q[0], q[1], q[2]);
-    add(q[0], q[2], q[3]);
+  for (const auto& t : tris) add(t[0], t[1], t[2], t[2]);
+  for (const auto& q : quads) add(q[0], q[1], q[2], q[3]);
+  for (std::size_t i = 0; i < nv; ++i) {
+    lowest_z_ = std::min(lowest_z_, double(points[i].z()));
+    highest_z_ = std::max(highest_z_, double(points[i].z()));
   }
 
-  embree_->device = rtcNewDevice("threads=0");
+  embree_->device = rtcNewDevice("threads=0,hugepages=1");
   if (!embree_->device) throw Error("Embree: could not create a device");
   embree_->scene = rtcNewScene(embree_->device);
   rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_LOW);
-  if (!triangles_.empty()) {
-    RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (!quads_.empty()) {
+    RTCGeometry geom = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_QUAD);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(),
                                0, 3 * sizeof(float), nv);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, triangles_.data(),
-                               0, 3 * sizeof(unsigned), triangles_.size() / 3);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, quads_.data(), 0,
+                               4 * sizeof(unsigned), quads_.size() / 4);
     rtcCommitGeometry(geom);
     rtcAttachGeometry(embree_->scene, geom);
     rtcReleaseGeometry(geom);
   }
   rtcCommitScene(embree_->scene);
   if (rtcGetDeviceError(embree_->device) != RTC_ERROR_NONE) {
-    throw Error(
-        fmt::format("Embree: building the scene of {} triangles failed", triangles_.size() / 3));
+    throw Error(fmt::format("Embree: building the scene of {} triangles failed", triangle_count()));
   }
 }
 
@@ -134,7 +132,7 @@ DropletMesh::~DropletMesh() = default;
 
 std::optional<MeshHit> DropletMesh::intersect(const Vec3& origin, const Vec3& dir, double t_near,
                                               double t_far) const {
-  if (triangles_.empty()) return std::nullopt;
+  if (quads_.empty()) return std::nullopt;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -154,12 +152,17 @@ std::optional<MeshHit> DropletMesh::intersect(const Vec3& origin, const Vec3& di
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  const unsigned* tri = triangles_.data() + static_cast<std::size_t>(rh.hit.primID) * 3;
-  const float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+  // Embree's quad (v0 v1 v2 v3) is the triangles (v0 v1 v3) and (v2 v3 v1), with u, v over the
+  // quad: barycentric in the first, 1 - u and 1 - v in the second.
+  const unsigned* quad = quads_.data() + static_cast<std::size_t>(rh.hit.primID) * 4;
+  const float u = rh.hit.u, v = rh.hit.v;
+  const bool first = u + v <= 1.0f;
+  const unsigned corner[3] = {first ? quad[0] : quad[2], quad[1], quad[3]};
+  const float weight[3] = {first ? 1.0f - u - v : u + v - 1.0f, first ? u : 1.0f - v,
+                           first ? v : 1.0f - u};
   Vec3 n(0, 0, 0);
-  for (int a = 0; a < 3; ++a) {
-    n[a] =
-        w * normals_[tri[0] * 3 + a] + u * normals_[tri[1] * 3 + a] + v * normals_[tri[2] * 3 + a];
+  for (int c = 0; c < 3; ++c) {
+    for (int a = 0; a < 3; ++a) n[a] += weight[c] * normals_[corner[c] * 3 + a];
   }
   if (!(n.length2() > 0)) n = Vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
   MeshHit hit;

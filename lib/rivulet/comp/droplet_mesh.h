@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -26,9 +27,9 @@ class DropletMesh {
  public:
   /// Meshes `grid` (a level set, world metres) and builds the Embree scene. `glass_face_z` is
   /// the face the drops sit on (0 near side, -thickness far side). `adaptivity` (0-1) lets
-  /// volumeToMesh merge flat regions into larger polygons; the smooth normals come from the level
-  /// set either way, so refraction hardly changes while the mesh shrinks several times.
-  DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, double adaptivity = 0.3);
+  /// volumeToMesh merge flat regions into larger polygons (fewer primitives, but its merging
+  /// passes cost more than Embree saves: 0 measured faster end to end, docs/benchmarks.md).
+  DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, double adaptivity = 0.0);
   ~DropletMesh();
   DropletMesh(const DropletMesh&) = delete;
   DropletMesh& operator=(const DropletMesh&) = delete;
@@ -36,12 +37,20 @@ class DropletMesh {
   /// The nearest surface along `dir` from `origin` between t_near and t_far. Thread-safe.
   std::optional<MeshHit> intersect(const Vec3& origin, const Vec3& dir, double t_near,
                                    double t_far) const;
-  std::size_t triangle_count() const { return triangles_.size() / 3; }
+  /// Triangles of the mesh (a quad counts as two, a triangle as one).
+  std::size_t triangle_count() const { return triangle_count_; }
+  /// The lowest and highest z of the mesh (+inf and -inf when empty): rays leaving that slab
+  /// meet no more water.
+  double lowest_z() const { return lowest_z_; }
+  double highest_z() const { return highest_z_; }
 
  private:
-  std::vector<float> vertices_;      ///< x, y, z per vertex
-  std::vector<float> normals_;       ///< x, y, z per vertex
-  std::vector<unsigned> triangles_;  ///< three vertex indices per triangle
+  std::vector<float> vertices_;  ///< x, y, z per vertex
+  std::vector<float> normals_;   ///< x, y, z per vertex
+  std::vector<unsigned> quads_;  ///< four vertex indices per quad (a triangle repeats its last)
+  std::size_t triangle_count_ = 0;
+  double lowest_z_ = std::numeric_limits<double>::infinity();
+  double highest_z_ = -std::numeric_limits<double>::infinity();
   struct Embree;
   std::unique_ptr<Embree> embree_;
 };

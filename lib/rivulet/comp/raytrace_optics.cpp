@@ -15,6 +15,7 @@ namespace {
 const Vec3 kFaceNormal(0, 0, 1);
 constexpr double kEpsilonM = 1e-7;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kReachMarginM = 1e-6;
 
 // Where a path through the water ends.
 struct PathEnd {
@@ -39,6 +40,13 @@ RaytraceOptics::RaytraceOptics(const OpticsContext& context,
   for (float h : context.water.thickness_m) tallest_m_ = std::max(tallest_m_, double(h));
 }
 
+double RaytraceOptics::reach(const Vec3& from, const Vec3& dir, double low_z, double high_z) {
+  // Where the ray leaves the slab low_z <= z <= high_z that holds the glass face and the mesh.
+  if (dir.z > 0) return std::isfinite(high_z) ? std::max(0.0, (high_z - from.z) / dir.z) : kInf;
+  if (dir.z < 0) return std::isfinite(low_z) ? std::max(0.0, (from.z - low_z) / -dir.z) : kInf;
+  return kInf;
+}
+
 bool RaytraceOptics::may_meet_water(const Vec3& from, const Vec3& dir) const {
   // Where the ray is over the water's whole height: its start, middle and end on the pane.
   const double s = tallest_m_ / std::abs(dir.z);
@@ -59,6 +67,7 @@ DropSample RaytraceOptics::trace(double px, double py) const {
 DropSample RaytraceOptics::trace_far(double px, double py) const {
   const PaneGeometry& g = context_.geometry;
   const double t = g.glass().thickness_m, face = -t;
+  const double below = mesh_->lowest_z() - kReachMarginM;  // no water beyond
   const auto [cam, d0, p0] = camera_ray(g, px, py);
   const Vec3 d1 = *refract(d0, kFaceNormal, kIorAir, kIorGlass);
   const Vec3 p1 = p0 + d1 * (t / -d1.z);
@@ -77,10 +86,12 @@ DropSample RaytraceOptics::trace_far(double px, double py) const {
   PathEnd end;
   Vec3 pos = p1, dir{0, 0, 0};
   bool in_water = false;
+  std::optional<MeshHit> first_hit;  // the water's far surface, when the ray starts in water
   const auto dw = refract(d1, kFaceNormal, kIorGlass, kIorWater);
   if (cur.coverage > 0 && dw) {
-    const auto hit = mesh_->intersect(p1, *dw, kEpsilonM, kInf);
+    const auto hit = mesh_->intersect(p1, *dw, kEpsilonM, reach(p1, *dw, below, face));
     if (hit && hit->normal.dot(*dw) > 0) {
+      first_hit = hit;
       in_water = true;
       dir = *dw;
       end.throughput = (1 - fresnel_reflectance(d1, kFaceNormal, kIorGlass, kIorWater)) /
@@ -91,9 +102,9 @@ DropSample RaytraceOptics::trace_far(double px, double py) const {
   if (!in_water) dir = d0;  // glass -> air leaves parallel to the camera ray
   end.escaped = false;
   for (int bounce = 0; bounce <= max_bounces_; ++bounce) {
-    // Up towards the glass, the ray can go no further than the face.
-    const double t_face = dir.z > 0 ? (face - pos.z) / dir.z : kInf;
-    const auto hit = mesh_->intersect(pos, dir, kEpsilonM, t_face);
+    const auto hit = bounce == 0 && first_hit
+                         ? first_hit
+                         : mesh_->intersect(pos, dir, kEpsilonM, reach(pos, dir, below, face));
     if (!hit) {
       if (dir.z > 0 || in_water) break;  // back into the glass, or lost inside water
       end.escaped = true;
@@ -151,13 +162,15 @@ DropSample RaytraceOptics::trace_near(double px, double py) const {
   out.water = w;
   if (w.coverage > 0 && w.trail >= 0.999f) return analytic_.trace(px, py);
   if (!(w.coverage > 0) && !may_meet_water(p0, -d0)) return out;
+  const double above = mesh_->highest_z() + kReachMarginM;  // no water beyond
   Vec3 pos = cam, dir = d0;
   bool in_water = false, crossed = false, reached_glass = false;
   double throughput = 1, first_r = -1;
   Vec3 first_reflected{0, 0, 0};
   for (int bounce = 0; bounce <= max_bounces_; ++bounce) {
     const double t_face = dir.z < 0 ? -pos.z / dir.z : kInf;
-    const auto hit = mesh_->intersect(pos, dir, kEpsilonM, t_face);
+    const auto hit =
+        mesh_->intersect(pos, dir, kEpsilonM, dir.z < 0 ? t_face : reach(pos, dir, 0, above));
     if (!hit) {
       if (dir.z < 0) {
         pos = pos + dir * t_face;

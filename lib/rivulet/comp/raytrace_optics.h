@@ -25,6 +25,9 @@ class RaytraceOptics : public DropOptics {
   /// False when a ray from `from` along `dir` (either way through the layer of water on the
   /// pane) passes over dry glass for the whole height of the tallest drop: it can meet no water.
   bool may_meet_water(const Vec3& from, const Vec3& dir) const;
+  /// How far a ray from `from` along `dir` stays in the slab low_z <= z <= high_z (infinite
+  /// bounds allowed): the mesh lies inside it, so a ray past it meets no more water.
+  static double reach(const Vec3& from, const Vec3& dir, double low_z, double high_z);
 
   OpticsContext context_;
   std::shared_ptr<const DropletMesh> mesh_;
