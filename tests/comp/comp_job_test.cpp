@@ -21,6 +21,7 @@
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/field/height_field.h"
 #include "rivulet/io/aov_writer.h"
+#include "rivulet/io/vdb_writer.h"
 
 namespace rivulet::comp {
 namespace {
@@ -45,7 +46,8 @@ class CompJobTest : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   // AOVs of frames first..last: one drop sliding down 4 mm a frame (none when `dry`).
-  void write_aovs(const std::string& pattern, int first, int last, bool dry = false) {
+  void write_aovs(const std::string& pattern, int first, int last, bool dry = false,
+                  const std::string& vdb_pattern = "") {
     for (int f = first; f <= last; ++f) {
       std::vector<sim::Droplet> drops;
       if (!dry) {
@@ -72,6 +74,7 @@ class CompJobTest : public ::testing::Test {
       header.pane_height_m = kPaneH;
       header.glass_thickness_m = 0.005;
       io::write_aov_exr(expand(pattern, f), frame, header);
+      if (!vdb_pattern.empty()) io::write_vdb(expand(vdb_pattern, f), hf, header);
     }
   }
 
@@ -181,6 +184,52 @@ TEST_F(CompJobTest, FrameAloneEqualsTheSequenceBitForBit) {
   float most = 0;
   for (float v : a.planes[static_cast<std::size_t>(trails_a)]) most = std::max(most, v);
   EXPECT_GT(most, 0.1f);
+}
+
+// Raytrace reads each frame's level set ahead, beside other work: a sequence must still give
+// every frame exactly as it comes alone, and a damaged VDB must be named with its frame after
+// the frames before it are written.
+TEST_F(CompJobTest, RaytraceFrameAloneEqualsTheSequenceBitForBit) {
+  write_plates(path("plate.####.exr"), 1, 3);
+  write_aovs(path("a.####.exr"), 1, 3, false, path("d.####.vdb"));
+  CompJob seq = job(path("a.####.exr"), path("seq/o.####.exr"), "1-3");
+  seq.mode = CompMode::raytrace;
+  seq.vdb = path("d.####.vdb");
+  CompJob alone = seq;
+  alone.out = path("alone/o.####.exr");
+  alone.frames = "2";
+  const auto reports = run_comp_job(seq);
+  ASSERT_EQ(reports.size(), 3u);
+  EXPECT_GT(reports[1].triangles, 100u);
+  run_comp_job(alone);
+  const Channels a = read_all(path("seq/o.0002.exr")), b = read_all(path("alone/o.0002.exr"));
+  ASSERT_EQ(a.names, b.names);
+  for (std::size_t i = 0; i < a.planes.size(); ++i) {
+    EXPECT_EQ(0, std::memcmp(a.planes[i].data(), b.planes[i].data(), a.planes[i].size() * 4))
+        << a.names[i];
+  }
+}
+
+TEST_F(CompJobTest, RaytraceDamagedVdbIsNamedWithItsFrame) {
+  write_plates(path("plate.####.exr"), 1, 2);
+  write_aovs(path("a.####.exr"), 1, 2, false, path("d.####.vdb"));
+  {
+    const std::string v2 = expand(path("d.####.vdb"), 2);
+    const auto size = fs::file_size(v2);
+    fs::resize_file(v2, size / 2);
+  }
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1-2");
+  j.mode = CompMode::raytrace;
+  j.vdb = path("d.####.vdb");
+  try {
+    run_comp_job(j);
+    FAIL() << "a truncated VDB was accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("frame 2"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("d.0002.vdb"));
+  }
+  EXPECT_TRUE(fs::exists(path("o.0001.exr")));  // the frame before is written
+  EXPECT_FALSE(fs::exists(path("o.0002.exr")));
 }
 
 TEST_F(CompJobTest, EmptyPaneGivesThePlateAndKeepsWindowsAndTimecode) {

@@ -269,6 +269,15 @@ CompPlan plan_comp_job(const CompJob& job) {
 std::vector<CompFrameReport> run_comp_job(
     const CompJob& job, const std::function<void(const CompFrameReport&)>& on_frame) {
   const CompPlan plan = plan_comp_job(job);
+  // OpenVDB reads a grid on one thread: each frame's level set is read beside other work (the
+  // first beside the set-up and the plate and AOV reads, the next while this frame is shaded).
+  // A pending read is waited for by its future's destructor on every way out.
+  std::future<openvdb::FloatGrid::Ptr> next_droplets;
+  auto read_droplets_async = [&job](int frame) {
+    return std::async(std::launch::async, read_droplets_grid,
+                      core::FramePattern::parse(job.vdb).expand(frame));
+  };
+  if (job.mode == CompMode::raytrace) next_droplets = read_droplets_async(plan.frames.front());
   const color::ColorSystem colors = color::ColorSystem::load(job.ocio);
   colors.require_colorspace(job.plate_colorspace);
   const std::string working = colors.scene_linear();
@@ -298,19 +307,14 @@ std::vector<CompFrameReport> run_comp_job(
       field::AovChannel::Mask, field::AovChannel::Thickness, field::AovChannel::NormalX,
       field::AovChannel::NormalY, field::AovChannel::NormalZ};
   std::vector<CompFrameReport> reports;
-  for (int frame : plan.frames) {
+  for (std::size_t index = 0; index < plan.frames.size(); ++index) {
+    const int frame = plan.frames[index];
     CompFrameReport report;
     report.frame = frame;
     report.output = out_pat.expand(frame);
     with_context(fmt::format("frame {}", frame), [&] {
       auto clock = std::chrono::steady_clock::now();
-      // OpenVDB reads a grid on one thread: read the frame's level set beside the plate and AOV
-      // reads. The future's destructor waits for it on every way out of this frame.
-      std::future<openvdb::FloatGrid::Ptr> droplets;
-      if (job.mode == CompMode::raytrace) {
-        droplets = std::async(std::launch::async, read_droplets_grid,
-                              core::FramePattern::parse(job.vdb).expand(frame));
-      }
+      std::future<openvdb::FloatGrid::Ptr> droplets = std::move(next_droplets);
       const std::string plate_path = plates.path_of(frame);
       io::Plate plate = plates.read(frame);
       const bool premultiplied = plate.has_alpha && plate.premultiplied;
@@ -383,6 +387,9 @@ std::vector<CompFrameReport> run_comp_job(
         const double face = header.drops_side == field::DropsFace::Far ? -glass.thickness_m : 0.0;
         mesh = std::make_shared<DropletMesh>(*grid, face);
         report.triangles = mesh->triangle_count();
+        if (index + 1 < plan.frames.size()) {
+          next_droplets = read_droplets_async(plan.frames[index + 1]);
+        }
         drop_optics = std::make_unique<RaytraceOptics>(context, mesh, job.max_bounces);
       } else {
         drop_optics = make_drop_optics(job.mode, context);
