@@ -4,7 +4,8 @@
 # in, ACEScg out) against oiiotool doing the nearest equivalent work on the same frame:
 # colorconvert in, --st_warp:flip_t=1 with the comp's own STMap, colorconvert out (issue #6:
 # target <= 1.0x), and the plain read-and-write floor (`oiiotool plate -o out.exr`). Also the
-# cost of defocus (--fstop 2.8). Runs alternate so they share the machine's load; medians.
+# cost of defocus (--fstop 2.8) and `--mode raytrace` (target <= 3x). Runs alternate so they
+# share the machine's load; medians.
 # Usage: tests/bench/comp_vs_oiiotool.sh BUILD_DIR [RUNS]   (the `rivulet` target built)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -27,24 +28,26 @@ open(sys.argv[1], "w").write(
     "rain: { rate_mm_h: 0 }\nwind: { vector_m_s: [0, 0] }\nenvironment: { humidity: 0.7 }\ndrops:\n" + drops)
 PY
 mkdir -p "$tmp/aov" "$tmp/o"
-"$exe" sim --config "$tmp/c.yaml" --frames 1-1 --aov "$tmp/aov/a.####.exr" --resolution 2048x1556 -q
+"$exe" sim --config "$tmp/c.yaml" --frames 1-1 --aov "$tmp/aov/a.####.exr" --resolution 2048x1556 \
+  --vdb "$tmp/aov/d.####.vdb" -q
 comp=("$exe" comp --plate "$plate" --plate-colorspace "ARRI LogC3 (EI800)" --aov "$tmp/aov/a.####.exr"
       --mode refract --out "$tmp/o/o.####.exr" --out-colorspace ACEScg --frames 1 --trails 12 -q)
 "${comp[@]}" --layers stmap
 oiiotool "$tmp/o/o.0001.exr" --ch stmap.R,stmap.G -d float -o "$tmp/st.exr"
 now() { date +%s.%N; }
 secs() { local t0; t0=$(now); "$@" >/dev/null 2>&1; echo "$(now) - $t0" | bc; }
-ours=() defocus=() warp=() floor=()
+ours=() defocus=() warp=() floor=() ray=()
 for ((k = 0; k < runs; ++k)); do
   warp+=("$(secs oiiotool --colorconfig "$config" "$plate" --ch R,G,B --colorconvert "ARRI LogC3 (EI800)" ACEScg \
     "$tmp/st.exr" --st_warp:flip_t=1 --colorconvert ACEScg ACEScg -o "$tmp/base.exr")")
   ours+=("$(secs "${comp[@]}")")
   floor+=("$(secs oiiotool "$plate" -o "$tmp/floor.exr")")
   defocus+=("$(secs "${comp[@]}" --fstop 2.8)")
+  ray+=("$(secs "${comp[@]/refract/raytrace}" --vdb "$tmp/aov/d.####.vdb")")
 done
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 m_ours=$(median "${ours[@]}") m_warp=$(median "${warp[@]}") m_floor=$(median "${floor[@]}")
-m_defocus=$(median "${defocus[@]}")
+m_defocus=$(median "${defocus[@]}") m_ray=$(median "${ray[@]}")
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 printf 'median of %d runs, seconds\n' "$runs"
 printf '  oiiotool colorconvert + st_warp + colorconvert  %.2f\n' "$m_warp"
@@ -53,3 +56,5 @@ printf '  rivulet comp --mode refract                    %.2f  (%.2fx the warp)\
   "$(echo "$m_ours / $m_warp" | bc -l)"
 printf '  rivulet comp --mode refract --fstop 2.8        %.2f  (%.2fx the warp)\n' "$m_defocus" \
   "$(echo "$m_defocus / $m_warp" | bc -l)"
+printf '  rivulet comp --mode raytrace                   %.2f  (%.2fx the warp)\n' "$m_ray" \
+  "$(echo "$m_ray / $m_warp" | bc -l)"
