@@ -28,6 +28,23 @@ inline io::Plate gradient_plate(int width, int height) {
   return img;
 }
 
+/// A plate whose pixel (x, y) holds red = x, green = y (absolute pixel indices), blue `blue` and
+/// alpha 1 over `data`, black outside it.
+inline io::Plate coordinate_plate(const io::PixelBox& display, const io::PixelBox& data,
+                                  float blue) {
+  io::Plate img = blank_image(display, data);
+  for (int y = data.min_y; y <= data.max_y; ++y) {
+    for (int x = data.min_x; x <= data.max_x; ++x) {
+      float* p = img.pixel(x, y);
+      p[0] = static_cast<float>(x);
+      p[1] = static_cast<float>(y);
+      p[2] = blue;
+      p[3] = 1.0f;
+    }
+  }
+  return img;
+}
+
 /// One spherical cap of base radius `a_m` and contact angle `theta_deg` centred at pane point
 /// (cx, cy), on the given side, rasterised into texels (hard edge).
 inline void add_cap(WaterField& field, double cx, double cy, double a_m, double theta_deg,

@@ -4,24 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include "rivulet/comp/pixel_boxes.h"
+#include "comp_fixtures.h"
 
 namespace rivulet::comp {
 namespace {
 
 // 4 x 2 lat-long: red = column index, green = row index, blue 0.5.
 io::Plate tiny_env() {
-  io::Plate p = blank_image({0, 0, 3, 1}, {0, 0, 3, 1});
-  for (int y = 0; y < 2; ++y) {
-    for (int x = 0; x < 4; ++x) {
-      float* v = p.pixel(x, y);
-      v[0] = static_cast<float>(x);
-      v[1] = static_cast<float>(y);
-      v[2] = 0.5f;
-      v[3] = 1;
-    }
-  }
-  return p;
+  return testing::coordinate_plate({0, 0, 3, 1}, {0, 0, 3, 1}, 0.5f);
 }
 
 TEST(EnvironmentMap, UniformIsItsColour) {

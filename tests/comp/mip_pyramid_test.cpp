@@ -3,21 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include "comp_fixtures.h"
+
 namespace rivulet::comp {
 namespace {
 
 io::Plate ramp(const io::PixelBox& data) {
-  io::Plate img = blank_image({0, 0, 63, 63}, data);
-  for (int y = data.min_y; y <= data.max_y; ++y) {
-    for (int x = data.min_x; x <= data.max_x; ++x) {
-      float* p = img.pixel(x, y);
-      p[0] = static_cast<float>(x);
-      p[1] = static_cast<float>(y);
-      p[2] = 1.0f;
-      p[3] = 1.0f;
-    }
-  }
-  return img;
+  return testing::coordinate_plate({0, 0, 63, 63}, data, 1.0f);
 }
 
 TEST(MipPyramid, PixelCentresAreExact) {

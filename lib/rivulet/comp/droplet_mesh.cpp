@@ -25,9 +25,6 @@ struct DropletMesh::Embree {
 
 DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, double adaptivity)
     : embree_(std::make_unique<Embree>()) {
-  std::vector<openvdb::Vec3s> points;
-  std::vector<openvdb::Vec3I> tris;
-  std::vector<openvdb::Vec4I> quads;
   // The caps' bases lie on the glass and are not wanted (the tracer has the exact plane): mask
   // out the one row of voxel cells that straddles the glass face, so they are never meshed.
   openvdb::tools::VolumeToMesh mesher(0.0, adaptivity, true);
@@ -44,14 +41,10 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
     mesher.setSurfaceMask(base, true);
   }
   mesher(grid);
-  points.assign(mesher.pointList().get(), mesher.pointList().get() + mesher.pointListSize());
-  for (std::size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
-    const openvdb::tools::PolygonPool& pool = mesher.polygonPoolList()[n];
-    for (std::size_t i = 0; i < pool.numTriangles(); ++i) tris.push_back(pool.triangle(i));
-    for (std::size_t i = 0; i < pool.numQuads(); ++i) quads.push_back(pool.quad(i));
-  }
+  // Read straight from the mesher's lists (the mesh of a 10k-drop frame is ~100 MB: no copies).
+  const openvdb::Vec3s* points = mesher.pointList().get();
   const double voxel = grid.voxelSize()[0];
-  const std::size_t nv = points.size();
+  const std::size_t nv = mesher.pointListSize();
   vertices_.resize(nv * 3);
   normals_.resize(nv * 3);
   // Smooth normals: the gradient of the level set's trilinear interpolant in the voxel cell
@@ -95,18 +88,33 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
   auto on_face = [&](unsigned v) { return std::abs(points[v].z() - glass_face_z) <= on_glass; };
   // Embree takes the quads as they are and each triangle as a quad with its last vertex
   // repeated (half the primitives of splitting the quads: a faster build and traversal).
-  quads_.reserve((tris.size() + quads.size()) * 4);
+  std::size_t polygons = 0;
+  for (std::size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
+    polygons += mesher.polygonPoolList()[n].numTriangles() + mesher.polygonPoolList()[n].numQuads();
+  }
+  quads_.reserve(polygons * 4);
   auto add = [&](unsigned a, unsigned b, unsigned c, unsigned d) {
     if (on_face(a) && on_face(b) && on_face(c) && on_face(d)) return;
     quads_.insert(quads_.end(), {a, b, c, d});
     triangle_count_ += c == d ? 1 : 2;
   };
-  for (const auto& t : tris) add(t[0], t[1], t[2], t[2]);
-  for (const auto& q : quads) add(q[0], q[1], q[2], q[3]);
+  for (std::size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
+    const openvdb::tools::PolygonPool& pool = mesher.polygonPoolList()[n];
+    for (std::size_t i = 0; i < pool.numTriangles(); ++i) {
+      const openvdb::Vec3I& t = pool.triangle(i);
+      add(t[0], t[1], t[2], t[2]);
+    }
+    for (std::size_t i = 0; i < pool.numQuads(); ++i) {
+      const openvdb::Vec4I& q = pool.quad(i);
+      add(q[0], q[1], q[2], q[3]);
+    }
+  }
   for (std::size_t i = 0; i < nv; ++i) {
     lowest_z_ = std::min(lowest_z_, double(points[i].z()));
     highest_z_ = std::max(highest_z_, double(points[i].z()));
   }
+  mesher.pointList().reset();  // freed before Embree builds
+  mesher.polygonPoolList().reset();
 
   embree_->device = rtcNewDevice("threads=0,hugepages=1");
   if (!embree_->device) throw Error("Embree: could not create a device");

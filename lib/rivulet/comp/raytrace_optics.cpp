@@ -168,12 +168,12 @@ DropSample RaytraceOptics::trace_near(double px, double py) const {
   double throughput = 1, first_r = -1;
   Vec3 first_reflected{0, 0, 0};
   for (int bounce = 0; bounce <= max_bounces_; ++bounce) {
-    const double t_face = dir.z < 0 ? -pos.z / dir.z : kInf;
-    const auto hit =
-        mesh_->intersect(pos, dir, kEpsilonM, dir.z < 0 ? t_face : reach(pos, dir, 0, above));
+    // Down, the ray ends at the glass (z = 0); up, where it leaves the mesh.
+    const double t_limit = reach(pos, dir, 0, above);
+    const auto hit = mesh_->intersect(pos, dir, kEpsilonM, t_limit);
     if (!hit) {
       if (dir.z < 0) {
-        pos = pos + dir * t_face;
+        pos = pos + dir * t_limit;
         reached_glass = true;
       }
       break;
