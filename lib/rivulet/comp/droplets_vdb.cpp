@@ -1,31 +1,15 @@
-// Reading the `droplets` level set with OpenVDB. See droplets_vdb.h.
+// Reading the `droplets` level set (io/vdb_reader.h) and checking it. See droplets_vdb.h.
 #include "rivulet/comp/droplets_vdb.h"
 
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/vdb_reader.h"
 
 namespace rivulet::comp {
 
 openvdb::FloatGrid::Ptr read_droplets_grid(const std::string& path) {
-  openvdb::initialize();
-  openvdb::GridBase::Ptr base;
-  try {
-    openvdb::io::File file(path);
-    file.open(false);
-    if (!file.hasGrid("droplets")) {
-      std::string names;
-      for (auto it = file.beginName(); it != file.endName(); ++it) {
-        names += (names.empty() ? "" : ", ") + it.gridName();
-      }
-      throw IoError(fmt::format("VDB '{}' has no grid 'droplets' (it has: {})", path,
-                                names.empty() ? "none" : names));
-    }
-    base = file.readGrid("droplets");
-    file.close();
-  } catch (const openvdb::Exception& e) {
-    throw IoError(fmt::format("reading VDB '{}': {}", path, e.what()));
-  }
+  const openvdb::GridBase::Ptr base = io::read_vdb_grid(path, "droplets");
   auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   if (!grid) {
     throw IoError(fmt::format("VDB '{}': grid 'droplets' is a {}, expected a float level set", path,

@@ -6,13 +6,10 @@
 #include <openvdb/points/PointCount.h>
 #include <openvdb/points/PointDataGrid.h>
 
-#include <array>
-#include <cstdint>
-#include <fstream>
-
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/vdb_reader.h"
 
 namespace rivulet::io {
 
@@ -99,31 +96,11 @@ json grid_json(const openvdb::GridBase& grid) {
   return g;
 }
 
-/// Refuses a file-format version this OpenVDB cannot read before OpenVDB itself looks (it only
-/// logs a warning and reads on).
-void check_format_version(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<unsigned char, 12> head{};
-  in.read(reinterpret_cast<char*>(head.data()), head.size());
-  if (in.gcount() < static_cast<std::streamsize>(head.size())) {
-    throw IoError(fmt::format("'{}' is a damaged OpenVDB file: it ends inside its header", path));
-  }
-  const std::uint32_t version =
-      head[8] | (head[9] << 8) | (head[10] << 16) | (static_cast<std::uint32_t>(head[11]) << 24);
-  if (version < openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP ||
-      version > openvdb::OPENVDB_FILE_VERSION) {
-    throw IoError(fmt::format(
-        "'{}' is not a readable OpenVDB file: format version {} (this build reads {} to {})", path,
-        version, static_cast<unsigned>(openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP),
-        openvdb::OPENVDB_FILE_VERSION));
-  }
-}
-
 }  // namespace
 
 nlohmann::json vdb_file_info(const std::string& path) {
   openvdb::initialize();
-  check_format_version(path);
+  check_vdb_format_version(path);
   try {
     openvdb::io::File file(path);
     file.open(/*delayLoad=*/false);

@@ -1,0 +1,159 @@
+// One grid of a .vdb file, parsed from memory by OpenVDB's archive reader. See vdb_reader.h.
+#include "rivulet/io/vdb_reader.h"
+
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <istream>
+#include <memory>
+#include <streambuf>
+#include <vector>
+
+#include <fmt/format.h>
+#include <openvdb/io/Archive.h>
+#include <openvdb/io/GridDescriptor.h>
+#include <openvdb/io/io.h>
+
+#include "rivulet/core/error.h"
+
+namespace rivulet::io {
+
+namespace {
+
+// The file's bytes as a seekable input stream buffer (OpenVDB seeks to each grid's offsets).
+class MemoryBuffer : public std::streambuf {
+ public:
+  MemoryBuffer(char* data, std::size_t size) { setg(data, data, data + size); }
+
+ protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
+    char* from = dir == std::ios_base::beg ? eback() : dir == std::ios_base::cur ? gptr() : egptr();
+    if (off < eback() - from || off > egptr() - from) return pos_type(off_type(-1));
+    setg(eback(), from + off, egptr());
+    return pos_type(gptr() - eback());
+  }
+  pos_type seekpos(pos_type pos, std::ios_base::openmode mode) override {
+    return seekoff(off_type(pos), std::ios_base::beg, mode);
+  }
+};
+
+// Archive's readers are protected: this class is the one place that calls them.
+class MemoryArchive : public openvdb::io::Archive {
+ public:
+  openvdb::GridBase::Ptr read(std::istream& is, std::int64_t size, const std::string& path,
+                              const std::string& name) {
+    readHeader(is);
+    openvdb::io::StreamMetadata::Ptr stream_meta(new openvdb::io::StreamMetadata);
+    openvdb::io::setStreamMetadataPtr(is, stream_meta, /*transfer=*/false);
+    openvdb::io::setVersion(is, libraryVersion(), fileVersion());
+    openvdb::io::setDataCompression(is, compression());
+    openvdb::MetaMap file_meta;
+    file_meta.readMeta(is);
+    if (!inputHasGridOffsets()) return nullptr;  // a stream: see read_sequential_file
+    const std::int32_t count = readGridCount(is);
+    if (!is || count < 0) {
+      throw IoError(fmt::format("VDB '{}' is damaged: it ends inside its header", path));
+    }
+    std::string names;
+    for (std::int32_t i = 0; i < count; ++i) {
+      openvdb::io::GridDescriptor gd;
+      gd.read(is);
+      if (!is)
+        throw IoError(fmt::format("VDB '{}' is damaged: grid {} has no descriptor", path, i));
+      const std::string grid_name = gd.gridName();
+      if (gd.getEndPos() > size) {
+        throw IoError(fmt::format(
+            "VDB '{}' is truncated: grid '{}' ends at byte {} but the file has {} bytes", path,
+            grid_name, gd.getEndPos(), size));
+      }
+      if (!(static_cast<std::int64_t>(is.tellg()) <= gd.getGridPos() &&
+            gd.getGridPos() <= gd.getBlockPos() && gd.getBlockPos() <= gd.getEndPos())) {
+        throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' has offsets {}, {}, {}", path,
+                                  grid_name, gd.getGridPos(), gd.getBlockPos(), gd.getEndPos()));
+      }
+      if (grid_name == name && !gd.isInstance()) {
+        if (!openvdb::GridBase::isRegistered(gd.gridType())) {
+          throw IoError(fmt::format("VDB '{}': grid '{}' has the unknown type {}", path, name,
+                                    gd.gridType()));
+        }
+        openvdb::GridBase::Ptr grid = openvdb::GridBase::createGrid(gd.gridType());
+        grid->setSaveFloatAsHalf(gd.saveFloatAsHalf());
+        is.seekg(gd.getGridPos());
+        Archive::readGrid(grid, gd, is);
+        if (!is) throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' is cut", path, name));
+        return grid;
+      }
+      names += (names.empty() ? "" : ", ") + grid_name;
+      is.seekg(gd.getEndPos());
+    }
+    throw IoError(fmt::format("VDB '{}' has no grid '{}' (it has: {})", path, name,
+                              names.empty() ? "none" : names));
+  }
+};
+
+// A file written as a stream (openvdb::io::Stream) has no grid offsets to check: openvdb::io::File
+// reads it, grid after grid.
+openvdb::GridBase::Ptr read_sequential_file(const std::string& path, const std::string& name) {
+  openvdb::io::File file(path);
+  file.open(false);
+  if (!file.hasGrid(name)) {
+    std::string names;
+    for (auto it = file.beginName(); it != file.endName(); ++it) {
+      names += (names.empty() ? "" : ", ") + it.gridName();
+    }
+    throw IoError(fmt::format("VDB '{}' has no grid '{}' (it has: {})", path, name,
+                              names.empty() ? "none" : names));
+  }
+  return file.readGrid(name);
+}
+
+}  // namespace
+
+void check_vdb_format_version(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(fmt::format("cannot open VDB '{}'", path));
+  std::array<unsigned char, 12> head{};
+  in.read(reinterpret_cast<char*>(head.data()), head.size());
+  if (in.gcount() < static_cast<std::streamsize>(head.size())) {
+    throw IoError(fmt::format("'{}' is a damaged OpenVDB file: it ends inside its header", path));
+  }
+  const std::uint32_t version =
+      head[8] | (head[9] << 8) | (head[10] << 16) | (static_cast<std::uint32_t>(head[11]) << 24);
+  if (version < openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP ||
+      version > openvdb::OPENVDB_FILE_VERSION) {
+    throw IoError(fmt::format(
+        "'{}' is not a readable OpenVDB file: format version {} (this build reads {} to {})", path,
+        version, static_cast<unsigned>(openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP),
+        openvdb::OPENVDB_FILE_VERSION));
+  }
+}
+
+openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string& name) {
+  openvdb::initialize();
+  check_vdb_format_version(path);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw IoError(fmt::format("cannot open VDB '{}'", path));
+  const std::streamoff size = in.tellg();
+  if (size <= 0) throw IoError(fmt::format("VDB '{}' is empty", path));
+  // Not value-initialised: every byte is read over.
+  std::unique_ptr<char[]> bytes(new char[static_cast<std::size_t>(size)]);
+  in.seekg(0);
+  in.read(bytes.get(), size);
+  if (in.gcount() != size) throw IoError(fmt::format("cannot read VDB '{}'", path));
+  in.close();
+  MemoryBuffer buffer(bytes.get(), static_cast<std::size_t>(size));
+  std::istream is(&buffer);
+  try {
+    if (auto grid = MemoryArchive().read(is, size, path, name)) return grid;
+    bytes.reset();
+    return read_sequential_file(path, name);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw IoError(fmt::format("VDB '{}' is damaged: it asks for too much memory", path));
+  } catch (const std::exception& e) {
+    throw IoError(fmt::format("reading VDB '{}': {}", path, e.what()));
+  }
+}
+
+}  // namespace rivulet::io
