@@ -42,6 +42,12 @@ rivulet_require(OIIO_FOUND "OpenImageIO" libopenimageio-dev)
 # (docs/building.md, "Why libyaml").
 pkg_check_modules(LIBYAML QUIET IMPORTED_TARGET yaml-0.1)
 rivulet_require(LIBYAML_FOUND "libyaml" libyaml-dev)
+# jemalloc is the `rivulet` executable's allocator (cli/malloc_conf.cpp: every block on
+# transparent huge pages, freed memory kept for reuse). Sanitizer builds keep their own.
+if(NOT RIVULET_SANITIZE)
+  pkg_check_modules(JEMALLOC QUIET IMPORTED_TARGET jemalloc)
+  rivulet_require(JEMALLOC_FOUND "jemalloc" libjemalloc-dev)
+endif()
 find_package(CLI11 CONFIG QUIET)
 rivulet_require(CLI11_FOUND "CLI11" libcli11-dev)
 find_package(fmt CONFIG QUIET)

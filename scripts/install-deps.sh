@@ -11,7 +11,7 @@ packages=(
   libopencolorio-dev opencolorio-tools
   libopenimageio-dev openimageio-tools
   libembree-dev
-  libyaml-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+  libjemalloc-dev libyaml-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openexr libopenvdb-tools python3-openvdb python3-openimageio
   ffmpeg fonts-dejavu-core clang-format
