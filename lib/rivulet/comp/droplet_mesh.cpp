@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_reduce.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
 #include "rivulet/core/error.h"
@@ -45,7 +47,7 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
   const openvdb::Vec3s* points = mesher.pointList().get();
   const double voxel = grid.voxelSize()[0];
   const std::size_t nv = mesher.pointListSize();
-  vertices_.resize(nv * 3);
+  vertices_.resize(nv * 3 + 1);  // Embree reads a shared float3 buffer with 16-byte loads
   normals_.resize(nv * 3);
   // Smooth normals: the gradient of the level set's trilinear interpolant in the voxel cell
   // holding each point (volumeToMesh puts one point inside each cell it meshes), eight values.
@@ -87,32 +89,62 @@ DropletMesh::DropletMesh(const openvdb::FloatGrid& grid, double glass_face_z, do
   const double on_glass = 0.5 * voxel;
   auto on_face = [&](unsigned v) { return std::abs(points[v].z() - glass_face_z) <= on_glass; };
   // Embree takes the quads as they are and each triangle as a quad with its last vertex
-  // repeated (half the primitives of splitting the quads: a faster build and traversal).
-  std::size_t polygons = 0;
-  for (std::size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
-    polygons += mesher.polygonPoolList()[n].numTriangles() + mesher.polygonPoolList()[n].numQuads();
-  }
-  quads_.reserve(polygons * 4);
-  auto add = [&](unsigned a, unsigned b, unsigned c, unsigned d) {
-    if (on_face(a) && on_face(b) && on_face(c) && on_face(d)) return;
-    quads_.insert(quads_.end(), {a, b, c, d});
-    triangle_count_ += c == d ? 1 : 2;
-  };
-  for (std::size_t n = 0; n < mesher.polygonPoolListSize(); ++n) {
-    const openvdb::tools::PolygonPool& pool = mesher.polygonPoolList()[n];
+  // repeated (half the primitives of splitting the quads: a faster build and traversal). The
+  // pools (one per leaf range) are counted, then filled, in parallel, each at its offset.
+  const std::size_t pools = mesher.polygonPoolListSize();
+  const openvdb::tools::PolygonPool* pool_list = mesher.polygonPoolList().get();
+  auto visit = [&](const openvdb::tools::PolygonPool& pool, auto&& take) {
     for (std::size_t i = 0; i < pool.numTriangles(); ++i) {
       const openvdb::Vec3I& t = pool.triangle(i);
-      add(t[0], t[1], t[2], t[2]);
+      if (!(on_face(t[0]) && on_face(t[1]) && on_face(t[2]))) take(t[0], t[1], t[2], t[2]);
     }
     for (std::size_t i = 0; i < pool.numQuads(); ++i) {
       const openvdb::Vec4I& q = pool.quad(i);
-      add(q[0], q[1], q[2], q[3]);
+      if (!(on_face(q[0]) && on_face(q[1]) && on_face(q[2]) && on_face(q[3]))) {
+        take(q[0], q[1], q[2], q[3]);
+      }
     }
+  };
+  std::vector<std::size_t> offset(pools + 1, 0), triangles(pools, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pools), [&](const auto& range) {
+    for (std::size_t n = range.begin(); n < range.end(); ++n) {
+      visit(pool_list[n], [&](unsigned, unsigned, unsigned c, unsigned d) {
+        ++offset[n + 1];
+        triangles[n] += c == d ? 1 : 2;
+      });
+    }
+  });
+  for (std::size_t n = 0; n < pools; ++n) {
+    offset[n + 1] += offset[n];
+    triangle_count_ += triangles[n];
   }
-  for (std::size_t i = 0; i < nv; ++i) {
-    lowest_z_ = std::min(lowest_z_, double(points[i].z()));
-    highest_z_ = std::max(highest_z_, double(points[i].z()));
-  }
+  quads_.resize(offset[pools] * 4);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pools), [&](const auto& range) {
+    for (std::size_t n = range.begin(); n < range.end(); ++n) {
+      unsigned* out = quads_.data() + offset[n] * 4;
+      visit(pool_list[n], [&](unsigned a, unsigned b, unsigned c, unsigned d) {
+        *out++ = a;
+        *out++ = b;
+        *out++ = c;
+        *out++ = d;
+      });
+    }
+  });
+  using Range = std::pair<double, double>;
+  const Range z_range = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, nv, 1 << 16), Range{lowest_z_, highest_z_},
+      [&](const tbb::blocked_range<std::size_t>& range, Range r) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          r.first = std::min(r.first, double(points[i].z()));
+          r.second = std::max(r.second, double(points[i].z()));
+        }
+        return r;
+      },
+      [](const Range& a, const Range& b) {
+        return Range{std::min(a.first, b.first), std::max(a.second, b.second)};
+      });
+  lowest_z_ = z_range.first;
+  highest_z_ = z_range.second;
   mesher.pointList().reset();  // freed before Embree builds
   mesher.polygonPoolList().reset();
 

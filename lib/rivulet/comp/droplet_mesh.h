@@ -45,7 +45,7 @@ class DropletMesh {
   double highest_z() const { return highest_z_; }
 
  private:
-  std::vector<float> vertices_;  ///< x, y, z per vertex
+  std::vector<float> vertices_;  ///< x, y, z per vertex (and one float of padding for Embree)
   std::vector<float> normals_;   ///< x, y, z per vertex
   std::vector<unsigned> quads_;  ///< four vertex indices per quad (a triangle repeats its last)
   std::size_t triangle_count_ = 0;
