@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/droplet_fixtures.h"
+
 #include "rivulet/sim/cap.h"
 
 namespace rivulet::field {
@@ -13,14 +15,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-sim::Droplet drop_at(double x, double y, double volume_ul, double theta_deg) {
-  sim::Droplet d;
-  d.x_m = x;
-  d.y_m = y;
-  d.volume_m3 = volume_ul * 1e-9;
-  d.contact_angle_rad = theta_deg * kPi / 180;
-  return d;
-}
+using rivulet::testing::drop_at;
 
 double plane_sum(const AovFrame& f, AovChannel c) {
   double s = 0;

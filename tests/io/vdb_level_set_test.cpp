@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/droplet_fixtures.h"
+
 #include "rivulet/core/error.h"
 
 namespace rivulet::io {
@@ -19,15 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kVoxel = 0.25e-3;
 constexpr double kGlass = 5e-3;
 
-sim::Droplet drop_at(double x, double y, double volume_ul, double theta_deg) {
-  sim::Droplet d;
-  d.id = 7;
-  d.x_m = x;
-  d.y_m = y;
-  d.volume_m3 = volume_ul * 1e-9;
-  d.contact_angle_rad = theta_deg * kPi / 180;
-  return d;
-}
+using rivulet::testing::drop_at;
 
 /// Base radius of a cap of `volume_ul` at `theta_deg`, worked by hand from V(a, theta).
 double base_radius_m(double volume_ul, double theta_deg) {
