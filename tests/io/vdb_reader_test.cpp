@@ -157,5 +157,21 @@ TEST_F(VdbReaderTest, AFileWrittenAsAStreamIsReadToo) {
   }
 }
 
+TEST_F(VdbReaderTest, AnInstancedGridComesWithTheTreeItShares) {
+  // Two grids sharing one tree: openvdb::io::File writes the second as an instance of the first.
+  auto a = sphere("first", 0.4f, 0.05f);
+  openvdb::FloatGrid::Ptr b = a->copy();  // shares the tree
+  b->setName("droplets");
+  const std::string p = write("instanced.vdb", {a, b});
+  auto ours = openvdb::gridPtrCast<openvdb::FloatGrid>(read_vdb_grid(p, "droplets"));
+  ASSERT_TRUE(ours);
+  EXPECT_EQ(ours->getName(), "droplets");
+  expect_same(*ours, *a);
+  // The grid before the instance reads from memory as ever.
+  auto first = openvdb::gridPtrCast<openvdb::FloatGrid>(read_vdb_grid(p, "first"));
+  ASSERT_TRUE(first);
+  expect_same(*first, *a);
+}
+
 }  // namespace
 }  // namespace rivulet::io

@@ -66,12 +66,17 @@ class MemoryArchive : public openvdb::io::Archive {
             "VDB '{}' is truncated: grid '{}' ends at byte {} but the file has {} bytes", path,
             grid_name, gd.getEndPos(), size));
       }
+      // An instance has no data blocks of its own (block offset 0).
+      const bool blocks_inside = gd.isInstance() || (gd.getGridPos() <= gd.getBlockPos() &&
+                                                     gd.getBlockPos() <= gd.getEndPos());
       if (!(static_cast<std::int64_t>(is.tellg()) <= gd.getGridPos() &&
-            gd.getGridPos() <= gd.getBlockPos() && gd.getBlockPos() <= gd.getEndPos())) {
+            gd.getGridPos() <= gd.getEndPos() && blocks_inside)) {
         throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' has offsets {}, {}, {}", path,
                                   grid_name, gd.getGridPos(), gd.getBlockPos(), gd.getEndPos()));
       }
-      if (grid_name == name && !gd.isInstance()) {
+      // An instance shares another grid's tree: openvdb::io::File connects the two.
+      if (grid_name == name && gd.isInstance()) return nullptr;
+      if (grid_name == name) {
         if (!openvdb::GridBase::isRegistered(gd.gridType())) {
           throw IoError(fmt::format("VDB '{}': grid '{}' has the unknown type {}", path, name,
                                     gd.gridType()));
@@ -91,8 +96,8 @@ class MemoryArchive : public openvdb::io::Archive {
   }
 };
 
-// A file written as a stream (openvdb::io::Stream) has no grid offsets to check: openvdb::io::File
-// reads it, grid after grid.
+// A file written as a stream (openvdb::io::Stream) has no grid offsets to check, and an instanced
+// grid needs the grid whose tree it shares: openvdb::io::File reads those.
 openvdb::GridBase::Ptr read_sequential_file(const std::string& path, const std::string& name) {
   openvdb::io::File file(path);
   file.open(false);

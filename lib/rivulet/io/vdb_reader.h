@@ -8,7 +8,8 @@
 /// 10 k-drop frame here, against 0.1 s from memory); with delayed loading a truncated file fails
 /// with a garbage message of up to gigabytes. Here every grid descriptor's end is checked
 /// against the file's size before a grid is read, so a cut file is named as cut. A file written
-/// as a stream (openvdb::io::Stream: no grid offsets) is left to openvdb::io::File.
+/// as a stream (openvdb::io::Stream: no grid offsets), or a grid that is an instance of another
+/// (sharing its tree), is left to openvdb::io::File.
 #pragma once
 
 #include <string>
