@@ -6,8 +6,6 @@ target_link_libraries(rivulet PRIVATE rivulet::comp CLI11::CLI11 rivulet::warnin
 if(NOT RIVULET_SANITIZE)
   # jemalloc's malloc replaces glibc's in this process (cli/malloc_conf.cpp).
   target_link_libraries(rivulet PRIVATE PkgConfig::JEMALLOC)
-else()
-  target_compile_definitions(rivulet PRIVATE RIVULET_NO_JEMALLOC)
 endif()
 set_target_properties(rivulet PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 install(TARGETS rivulet RUNTIME DESTINATION bin)

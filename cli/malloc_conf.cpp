@@ -6,10 +6,8 @@
 // 4 KiB pages the kernel's page faults cost a fifth of a comp on this project's machines
 // (docs/benchmarks.md), so every jemalloc mapping is advised onto transparent huge pages
 // (`thp:always`, which Debian's default THP mode "madvise" honours), its own metadata too.
-// Sanitizer builds do not link jemalloc: their runtimes own malloc.
-#if !defined(RIVULET_NO_JEMALLOC)
+// Sanitizer builds do not link jemalloc (their runtimes own malloc); there the string is unread.
 extern "C" {
 // NOLINTNEXTLINE: the name jemalloc looks for
 const char* malloc_conf = "thp:always,metadata_thp:auto";
 }
-#endif

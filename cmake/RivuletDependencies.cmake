@@ -42,8 +42,8 @@ rivulet_require(OIIO_FOUND "OpenImageIO" libopenimageio-dev)
 # (docs/building.md, "Why libyaml").
 pkg_check_modules(LIBYAML QUIET IMPORTED_TARGET yaml-0.1)
 rivulet_require(LIBYAML_FOUND "libyaml" libyaml-dev)
-# jemalloc is the `rivulet` executable's allocator (cli/malloc_conf.cpp: every block on
-# transparent huge pages, freed memory kept for reuse). Sanitizer builds keep their own.
+# jemalloc is the `rivulet` executable's allocator (cli/malloc_conf.cpp: every mapping on
+# transparent huge pages). Sanitizer builds keep their own.
 if(NOT RIVULET_SANITIZE)
   pkg_check_modules(JEMALLOC QUIET IMPORTED_TARGET jemalloc)
   rivulet_require(JEMALLOC_FOUND "jemalloc" libjemalloc-dev)

@@ -44,6 +44,16 @@ class VdbReaderTest : public TempDirTest {
     f.close();
     return g;
   }
+  // The IoError message of reading grid `name` of `p` (a test failure when there is none).
+  static std::string io_error(const std::string& p, const std::string& name) {
+    try {
+      read_vdb_grid(p, name);
+      ADD_FAILURE() << "grid '" << name << "' of " << p << " was read";
+    } catch (const IoError& e) {
+      return e.what();
+    }
+    return "";
+  }
   static void expect_same(const openvdb::FloatGrid& a, const openvdb::FloatGrid& b) {
     ASSERT_EQ(a.activeVoxelCount(), b.activeVoxelCount());
     ASSERT_EQ(a.tree().leafCount(), b.tree().leafCount());
@@ -83,14 +93,10 @@ TEST_F(VdbReaderTest, PicksTheGridAskedForAndListsTheOthersWhenItIsAbsent) {
   auto last = openvdb::gridPtrCast<openvdb::FloatGrid>(read_vdb_grid(p, "last"));
   ASSERT_TRUE(last);
   expect_same(*last, *c);
-  try {
-    read_vdb_grid(p, "velocity");
-    FAIL() << "a grid that is not there was returned";
-  } catch (const IoError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("three.vdb"));
-    EXPECT_THAT(e.what(), HasSubstr("no grid 'velocity'"));
-    EXPECT_THAT(e.what(), HasSubstr("first, droplets, last"));
-  }
+  const std::string m = io_error(p, "velocity");
+  EXPECT_THAT(m, HasSubstr("three.vdb"));
+  EXPECT_THAT(m, HasSubstr("no grid 'velocity'"));
+  EXPECT_THAT(m, HasSubstr("first, droplets, last"));
 }
 
 TEST_F(VdbReaderTest, ACutFileIsNamedAsCutAtAnyLength) {
@@ -103,16 +109,11 @@ TEST_F(VdbReaderTest, ACutFileIsNamedAsCutAtAnyLength) {
     const auto n = static_cast<std::size_t>(keep * static_cast<double>(size));
     const std::string cut = (dir / "cut.vdb").string();
     std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(n));
-    try {
-      read_vdb_grid(cut, "droplets");
-      FAIL() << "a file cut to " << n << " of " << size << " bytes was read";
-    } catch (const IoError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("cut.vdb")) << n;
-      const std::string m = e.what();
-      EXPECT_LT(m.size(), 300u) << "the message is a sentence, not OpenVDB reading garbage";
-      if (n > 1000) {
-        EXPECT_THAT(m, HasSubstr("truncated")) << n;
-      }
+    const std::string m = io_error(cut, "droplets");
+    EXPECT_THAT(m, HasSubstr("cut.vdb")) << n << " of " << size << " bytes";
+    EXPECT_LT(m.size(), 300u) << "the message is a sentence, not OpenVDB reading garbage";
+    if (n > 1000) {
+      EXPECT_THAT(m, HasSubstr("truncated")) << n;
     }
   }
   {
@@ -129,12 +130,7 @@ TEST_F(VdbReaderTest, EmptyMissingAndForeignFilesAreNamed) {
   const std::string text = (dir / "text.vdb").string();
   std::ofstream(text) << "this is not a level set, it is a sentence long enough for a header\n";
   for (const std::string& p : {empty, text, (dir / "absent.vdb").string()}) {
-    try {
-      read_vdb_grid(p, "droplets");
-      FAIL() << p << " was read";
-    } catch (const IoError& e) {
-      EXPECT_THAT(e.what(), HasSubstr(fs::path(p).filename().string()));
-    }
+    EXPECT_THAT(io_error(p, "droplets"), HasSubstr(fs::path(p).filename().string()));
   }
 }
 
@@ -149,12 +145,8 @@ TEST_F(VdbReaderTest, AFileWrittenAsAStreamIsReadToo) {
   auto ours = openvdb::gridPtrCast<openvdb::FloatGrid>(read_vdb_grid(p, "droplets"));
   ASSERT_TRUE(ours);
   expect_same(*ours, *b);
-  try {
-    read_vdb_grid(p, "velocity");
-    FAIL() << "a grid that is not there was returned";
-  } catch (const IoError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("no grid 'velocity' (it has: droplets, first)"));  // sorted
-  }
+  EXPECT_THAT(io_error(p, "velocity"),
+              HasSubstr("no grid 'velocity' (it has: droplets, first)"));  // sorted
 }
 
 TEST_F(VdbReaderTest, AnInstancedGridComesWithTheTreeItShares) {
@@ -167,7 +159,7 @@ TEST_F(VdbReaderTest, AnInstancedGridComesWithTheTreeItShares) {
   ASSERT_TRUE(ours);
   EXPECT_EQ(ours->getName(), "droplets");
   expect_same(*ours, *a);
-  // The grid before the instance reads from memory as ever.
+  // The grid whose tree it shares reads too.
   auto first = openvdb::gridPtrCast<openvdb::FloatGrid>(read_vdb_grid(p, "first"));
   ASSERT_TRUE(first);
   expect_same(*first, *a);

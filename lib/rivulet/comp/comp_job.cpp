@@ -273,9 +273,10 @@ std::vector<CompFrameReport> run_comp_job(
   // first beside the set-up and the plate and AOV reads, the next while this frame is shaded).
   // A pending read is waited for by its future's destructor on every way out.
   std::future<openvdb::FloatGrid::Ptr> next_droplets;
-  auto read_droplets_async = [&job](int frame) {
-    return std::async(std::launch::async, read_droplets_grid,
-                      core::FramePattern::parse(job.vdb).expand(frame));
+  const auto vdb_pat =
+      job.mode == CompMode::raytrace ? core::FramePattern::parse(job.vdb) : core::FramePattern{};
+  auto read_droplets_async = [&vdb_pat](int frame) {
+    return std::async(std::launch::async, read_droplets_grid, vdb_pat.expand(frame));
   };
   if (job.mode == CompMode::raytrace) next_droplets = read_droplets_async(plan.frames.front());
   const color::ColorSystem colors = color::ColorSystem::load(job.ocio);

@@ -1,13 +1,13 @@
 // One grid of a .vdb file, parsed from memory by OpenVDB's archive reader. See vdb_reader.h.
 #include "rivulet/io/vdb_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <fstream>
 #include <istream>
 #include <memory>
 #include <streambuf>
-#include <vector>
 
 #include <fmt/format.h>
 #include <openvdb/io/Archive.h>
@@ -36,6 +36,28 @@ class MemoryBuffer : public std::streambuf {
     return seekoff(off_type(pos), std::ios_base::beg, mode);
   }
 };
+
+IoError no_grid_error(const std::string& path, const std::string& name, const std::string& names) {
+  return IoError(fmt::format("VDB '{}' has no grid '{}' (it has: {})", path, name,
+                             names.empty() ? "none" : names));
+}
+
+// Refuses a header whose format version this OpenVDB cannot read before OpenVDB itself looks
+// (it only logs a warning and reads on). `head` holds the file's first `n` bytes.
+void check_format_version(const std::string& path, const unsigned char* head, std::size_t n) {
+  if (n < 12) {
+    throw IoError(fmt::format("'{}' is a damaged OpenVDB file: it ends inside its header", path));
+  }
+  const std::uint32_t version =
+      head[8] | (head[9] << 8) | (head[10] << 16) | (static_cast<std::uint32_t>(head[11]) << 24);
+  if (version < openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP ||
+      version > openvdb::OPENVDB_FILE_VERSION) {
+    throw IoError(fmt::format(
+        "'{}' is not a readable OpenVDB file: format version {} (this build reads {} to {})", path,
+        version, static_cast<unsigned>(openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP),
+        openvdb::OPENVDB_FILE_VERSION));
+  }
+}
 
 // Archive's readers are protected: this class is the one place that calls them.
 class MemoryArchive : public openvdb::io::Archive {
@@ -91,8 +113,7 @@ class MemoryArchive : public openvdb::io::Archive {
       names += (names.empty() ? "" : ", ") + grid_name;
       is.seekg(gd.getEndPos());
     }
-    throw IoError(fmt::format("VDB '{}' has no grid '{}' (it has: {})", path, name,
-                              names.empty() ? "none" : names));
+    throw no_grid_error(path, name, names);
   }
 };
 
@@ -106,8 +127,7 @@ openvdb::GridBase::Ptr read_sequential_file(const std::string& path, const std::
     for (auto it = file.beginName(); it != file.endName(); ++it) {
       names += (names.empty() ? "" : ", ") + it.gridName();
     }
-    throw IoError(fmt::format("VDB '{}' has no grid '{}' (it has: {})", path, name,
-                              names.empty() ? "none" : names));
+    throw no_grid_error(path, name, names);
   }
   return file.readGrid(name);
 }
@@ -119,33 +139,22 @@ void check_vdb_format_version(const std::string& path) {
   if (!in) throw IoError(fmt::format("cannot open VDB '{}'", path));
   std::array<unsigned char, 12> head{};
   in.read(reinterpret_cast<char*>(head.data()), head.size());
-  if (in.gcount() < static_cast<std::streamsize>(head.size())) {
-    throw IoError(fmt::format("'{}' is a damaged OpenVDB file: it ends inside its header", path));
-  }
-  const std::uint32_t version =
-      head[8] | (head[9] << 8) | (head[10] << 16) | (static_cast<std::uint32_t>(head[11]) << 24);
-  if (version < openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP ||
-      version > openvdb::OPENVDB_FILE_VERSION) {
-    throw IoError(fmt::format(
-        "'{}' is not a readable OpenVDB file: format version {} (this build reads {} to {})", path,
-        version, static_cast<unsigned>(openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP),
-        openvdb::OPENVDB_FILE_VERSION));
-  }
+  check_format_version(path, head.data(), static_cast<std::size_t>(in.gcount()));
 }
 
 openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string& name) {
   openvdb::initialize();
-  check_vdb_format_version(path);
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw IoError(fmt::format("cannot open VDB '{}'", path));
-  const std::streamoff size = in.tellg();
-  if (size <= 0) throw IoError(fmt::format("VDB '{}' is empty", path));
+  const std::streamoff size = std::max<std::streamoff>(0, in.tellg());
   // Not value-initialised: every byte is read over.
-  std::unique_ptr<char[]> bytes(new char[static_cast<std::size_t>(size)]);
+  std::unique_ptr<char[]> bytes(new char[static_cast<std::size_t>(size) + 1]);
   in.seekg(0);
   in.read(bytes.get(), size);
   if (in.gcount() != size) throw IoError(fmt::format("cannot read VDB '{}'", path));
   in.close();
+  check_format_version(path, reinterpret_cast<const unsigned char*>(bytes.get()),
+                       static_cast<std::size_t>(size));
   MemoryBuffer buffer(bytes.get(), static_cast<std::size_t>(size));
   std::istream is(&buffer);
   try {
