@@ -4,6 +4,8 @@ project(rivulet VERSION 0.1.0 LANGUAGES CXX)
 
 option(RIVULET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RIVULET_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" OFF)
+option(RIVULET_BUILD_PLUGINS "Build the host plugins in plugins/ (OpenFX, Blender add-on)" ON)
+option(RIVULET_BUILD_PYTHON "Build the Python module in plugins/python" ON)
 option(RIVULET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIVULET_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 
@@ -38,6 +40,9 @@ set(RIVULET_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_PREFIX}/share/rivulet/config")
 
 add_subdirectory(lib/rivulet)
 add_subdirectory(cli)
+if(RIVULET_BUILD_PLUGINS OR RIVULET_BUILD_PYTHON)
+  add_subdirectory(plugins)
+endif()
 
 if(RIVULET_BUILD_TESTS)
   enable_testing()

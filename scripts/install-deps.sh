@@ -14,7 +14,7 @@ packages=(
   libjemalloc-dev libyaml-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openexr libopenvdb-tools python3-openvdb python3-openimageio
-  ffmpeg fonts-dejavu-core clang-format
+  ffmpeg fonts-dejavu-core clang-format ccache
 )
 
 missing=()
