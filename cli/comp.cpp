@@ -1,5 +1,5 @@
-// `rivulet comp`: composite the sim's drops over a live-action plate (DESIGN.md "Compositing",
-// issue #6). Options here; the work is comp::run_comp_job.
+// `rivulet comp`: composite the sim's drops over a live-action plate (DESIGN.md
+// "Compositing"). Options here; the work is comp::run_comp_job.
 #include <memory>
 #include <optional>
 #include <sstream>

@@ -1,6 +1,6 @@
 // `rivulet review`: plates or comp frames through an OCIO display/view into PNG/JPEG/TIFF/DPX
 // review images, with optional burn-in, a contact sheet, and an MP4 made by Debian's ffmpeg run
-// without a shell (issue 5; DESIGN.md "Colour", "Compositing" step 8).
+// without a shell (DESIGN.md "Colour", "Compositing" step 8).
 #include <unistd.h>
 
 #include <filesystem>
@@ -21,6 +21,7 @@
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/core/progress.h"
 #include "rivulet/io/contact_sheet.h"
 #include "rivulet/io/plate_sequence.h"
@@ -53,11 +54,6 @@ struct ReviewOptions {
   bool alpha = false;
   bool no_clobber = false;
 };
-
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
-}
 
 // Frames written for ffmpeg, removed afterwards whatever happens.
 class TempFolder {
@@ -136,117 +132,150 @@ void make_movie(const ReviewOptions& o, const std::string& ffmpeg, const TempFol
   movie.commit();
 }
 
+// The colour spaces of a review: the input's, and the display/view it goes through.
+struct ReviewColors {
+  std::string in_space, display, view;
+};
+
+ReviewColors review_colors(const ReviewOptions& o, const color::ColorSystem& colors) {
+  ReviewColors c;
+  c.in_space = o.in_colorspace.empty() ? colors.scene_linear() : o.in_colorspace;
+  colors.require_colorspace(c.in_space);
+  c.display = o.display.empty() ? colors.default_display() : o.display;
+  c.view = o.view.empty() ? colors.default_view(c.display) : o.view;
+  colors.require_display_view(c.display, c.view);
+  return c;
+}
+
+// The output of each frame (none without --out), and ffmpeg's path when --movie is given: every
+// output checked (core/output_check.h) and the tools needed found, before the first frame.
+struct ReviewOutputs {
+  std::vector<std::string> frames;
+  std::string ffmpeg;
+};
+
+ReviewOutputs plan_review_outputs(const ReviewOptions& o, const io::PlateSequence& sequence,
+                                  const CommonOptions& common) {
+  const std::vector<int>& frames = sequence.frames();
+  core::RunFiles files;
+  ReviewOutputs outputs;
+  for (int f : frames) files.input("--in", sequence.path_of(f));
+  files.input("--ocio", o.ocio);
+  if (!o.out.empty()) {
+    io::check_review_format(o.out);
+    const core::FramePattern out = core::output_pattern("--out", o.out, frames.size());
+    for (int frame : frames) outputs.frames.push_back(out.expand(frame));
+    files.output("--out", out, frames);
+  }
+  if (!o.contact_sheet.empty()) io::check_review_format(o.contact_sheet);
+  files.output("--contact-sheet", o.contact_sheet);
+  if (!o.movie.empty()) {
+    outputs.ffmpeg = find_in_path("ffmpeg");
+    if (outputs.ffmpeg.empty()) {
+      throw UsageError(fmt::format(
+          "--movie '{}' needs ffmpeg, which is not on PATH (install Debian's ffmpeg package)",
+          o.movie));
+    }
+  }
+  files.output("--movie", o.movie);
+  files.output("--json", common.json_path);
+  files.check({o.no_clobber});
+  if ((o.burn_in || !o.shot.empty()) && io::burn_in_font().empty()) {
+    throw UsageError("--burn-in needs a font: install Debian's fonts-dejavu-core");
+  }
+  return outputs;
+}
+
+// Warnings of a review, each said once (on stderr unless -q) and kept for the JSON summary.
+class ReviewWarnings {
+ public:
+  explicit ReviewWarnings(bool quiet) : quiet_(quiet) {}
+  void operator()(const std::string& text) {
+    if (!said_.insert(text).second) return;
+    list_.push_back(text);
+    if (!quiet_) std::cerr << "rivulet WARNING: " << text << "\n";
+  }
+  const std::vector<std::string>& list() const { return list_; }
+
+ private:
+  bool quiet_;
+  std::set<std::string> said_;
+  std::vector<std::string> list_;
+};
+
+// What reading a plate frame did that the user should hear about: a stand-in for a missing
+// frame, NaN/Inf replaced, chromaticities that disagree with the input colour space.
+void warn_about_plate(const io::Plate& plate, io::PlateSource source, const std::string& path,
+                      const color::ColorSystem& colors, const std::string& in_space,
+                      ReviewWarnings& warn) {
+  if (source != io::PlateSource::File) {
+    warn(fmt::format("plate frame {} is missing ('{}'); {} in its place", plate.frame, path,
+                     source == io::PlateSource::Held ? "held the nearest frame" : "black"));
+  }
+  if (plate.nonfinite_replaced > 0) {
+    warn(fmt::format("plate '{}': replaced {} NaN/Inf values", plate.path,
+                     plate.nonfinite_replaced));
+  }
+  if (plate.chromaticities) {
+    const auto& c = *plate.chromaticities;
+    const color::Chromaticities declared{{c[0], c[1]}, {c[2], c[3]}, {c[4], c[5]}, {c[6], c[7]}};
+    if (auto mismatch = color::chromaticities_mismatch(colors, in_space, declared)) {
+      warn(fmt::format("plate '{}': {}", plate.path, *mismatch));
+    }
+  }
+}
+
+// One plate frame through the display/view, with the burn-in when asked for.
+io::RgbaImage review_image(const ReviewOptions& o, const io::Plate& plate,
+                           const color::ColorSystem& colors, const ReviewColors& c) {
+  io::RgbaImage image = io::display_window_image(plate);
+  colors.display_view(image.rgba.data(), image.width, image.height, 4, c.in_space, c.display,
+                      c.view);
+  if (o.burn_in || !o.shot.empty()) {
+    const std::string label = o.shot.empty() ? fmt::format("frame {}", plate.frame)
+                                             : fmt::format("{}   frame {}", o.shot, plate.frame);
+    io::burn_in(image, {label});
+  }
+  return image;
+}
+
 void run_review(const ReviewOptions& o, const CommonOptions& common) {
   if (o.out.empty() && o.contact_sheet.empty() && o.movie.empty()) {
     throw UsageError("review: nothing to write; give --out, --contact-sheet or --movie");
   }
   const auto colors =
       color::ColorSystem::load(o.ocio.empty() ? std::nullopt : std::optional<std::string>(o.ocio));
-  const std::string in_space = o.in_colorspace.empty() ? colors.scene_linear() : o.in_colorspace;
-  colors.require_colorspace(in_space);
-  const std::string display = o.display.empty() ? colors.default_display() : o.display;
-  const std::string view = o.view.empty() ? colors.default_view(display) : o.view;
-  colors.require_display_view(display, view);
-
+  const ReviewColors c = review_colors(o, colors);
   io::PlateSequenceOptions seq_options;
-  seq_options.read.selection = {o.plate_layer, o.plate_view};
+  seq_options.read.selection = {o.plate_layer, o.plate_view, ""};
   seq_options.missing = io::parse_missing_frames(o.missing_frames);
-  const io::PlateSequence sequence(o.in, o.frames, seq_options);
+  const io::PlateSequence sequence(
+      o.in, o.frames.empty() ? std::vector<int>{} : core::parse_frame_list(o.frames), seq_options);
   const auto& frames = sequence.frames();
-
-  std::optional<core::FramePattern> out_pattern;
-  if (!o.out.empty()) {
-    out_pattern = core::FramePattern::parse(o.out);
-    io::check_review_format(o.out);
-    if (!out_pattern->has_token() && frames.size() > 1) {
-      throw UsageError(fmt::format(
-          "--out '{}' names one file but {} frames are read; use a pattern such as review.####.jpg",
-          o.out, frames.size()));
-    }
-  }
-  std::vector<std::string> outputs;
-  for (int frame : frames) {
-    if (!out_pattern) break;
-    const std::string path = out_pattern->expand(frame);
-    for (int f : frames) {
-      if (same_file(path, sequence.path_of(f))) {
-        throw UsageError(
-            fmt::format("--out '{}' would overwrite the input '{}'", path, sequence.path_of(f)));
-      }
-    }
-    if (o.no_clobber && fs::exists(path)) {
-      throw UsageError(fmt::format("--no-clobber: '{}' exists", path));
-    }
-    outputs.push_back(path);
-  }
-  if (!outputs.empty()) core::check_writable(outputs.front());
-  if (!o.contact_sheet.empty()) {
-    io::check_review_format(o.contact_sheet);
-    core::check_writable(o.contact_sheet);
-  }
-  std::string ffmpeg;
-  if (!o.movie.empty()) {
-    ffmpeg = find_in_path("ffmpeg");
-    if (ffmpeg.empty()) {
-      throw UsageError(fmt::format(
-          "--movie '{}' needs ffmpeg, which is not on PATH (install Debian's ffmpeg package)",
-          o.movie));
-    }
-    core::check_writable(o.movie);
-  }
-  if ((o.burn_in || !o.shot.empty()) && io::burn_in_font().empty()) {
-    throw UsageError("--burn-in needs a font: install Debian's fonts-dejavu-core");
-  }
+  const ReviewOutputs outputs = plan_review_outputs(o, sequence, common);
 
   std::optional<TempFolder> movie_frames;
   if (!o.movie.empty()) movie_frames.emplace(o.movie);
   io::ContactSheet sheet(o.contact_columns, o.contact_width);
-  std::vector<std::string> warnings;
-  std::set<std::string> warned;
-  auto warn = [&](const std::string& text) {
-    if (!warned.insert(text).second) return;
-    warnings.push_back(text);
-    if (!common.quiet) std::cerr << "rivulet WARNING: " << text << "\n";
-  };
+  ReviewWarnings warn(common.quiet);
   long nonfinite = 0;
   double fps = 24.0;
   core::Progress progress("frame", static_cast<int>(frames.size()), common.quiet);
   for (std::size_t n = 0; n < frames.size(); ++n) {
     const int frame = frames[n];
-    io::PlateSource source = io::PlateSource::file;
+    io::PlateSource source = io::PlateSource::File;
     const io::Plate plate = sequence.read(frame, &source);
     if (n == 0) fps = frame_rate(o, plate);
-    if (source != io::PlateSource::file) {
-      warn(fmt::format("plate frame {} is missing ('{}'); {} in its place", frame,
-                       sequence.path_of(frame),
-                       source == io::PlateSource::held ? "held the nearest frame" : "black"));
-    }
-    if (plate.nonfinite_replaced > 0) {
-      nonfinite += plate.nonfinite_replaced;
-      warn(fmt::format("plate '{}': replaced {} NaN/Inf values", plate.path,
-                       plate.nonfinite_replaced));
-    }
-    if (plate.chromaticities) {
-      const auto& c = *plate.chromaticities;
-      const color::Chromaticities declared{{c[0], c[1]}, {c[2], c[3]}, {c[4], c[5]}, {c[6], c[7]}};
-      if (auto mismatch = color::chromaticities_mismatch(colors, in_space, declared)) {
-        warn(fmt::format("plate '{}': {}", plate.path, *mismatch));
-      }
-    }
-    io::RgbaImage image = io::display_window_image(plate);
-    colors.display_view(image.rgba.data(), image.width, image.height, 4, in_space, display, view);
-    if (o.burn_in || !o.shot.empty()) {
-      const std::string label = o.shot.empty() ? fmt::format("frame {}", frame)
-                                               : fmt::format("{}   frame {}", o.shot, frame);
-      io::burn_in(image, {label});
-    }
+    nonfinite += plate.nonfinite_replaced;
+    warn_about_plate(plate, source, sequence.path_of(frame), colors, c.in_space, warn);
+    const io::RgbaImage image = review_image(o, plate, colors, c);
     io::ReviewImageOptions write_options;
     write_options.bits = o.bits;
     write_options.alpha = o.alpha;
-    write_options.colorspace = display;
+    write_options.colorspace = c.display;
     write_options.description = common.command_line;
     write_options.metadata = plate.metadata;
-    if (!outputs.empty()) io::write_review_image(outputs[n], image, write_options);
+    if (!outputs.frames.empty()) io::write_review_image(outputs.frames[n], image, write_options);
     if (movie_frames) {
       io::ReviewImageOptions png;
       png.bits = 8;
@@ -259,28 +288,28 @@ void run_review(const ReviewOptions& o, const CommonOptions& common) {
   progress.finish();
   if (!o.contact_sheet.empty()) {
     io::ReviewImageOptions sheet_options;
-    sheet_options.colorspace = display;
+    sheet_options.colorspace = c.display;
     sheet_options.description = common.command_line;
     io::write_review_image(o.contact_sheet, sheet.compose(), sheet_options);
   }
-  if (movie_frames) make_movie(o, ffmpeg, *movie_frames, fps, common);
+  if (movie_frames) make_movie(o, outputs.ffmpeg, *movie_frames, fps, common);
 
   nlohmann::json summary = {{"command", "review"},
                             {"in", o.in},
-                            {"in_colorspace", in_space},
+                            {"in_colorspace", c.in_space},
                             {"ocio", colors.config().path},
-                            {"display", display},
-                            {"view", view},
+                            {"display", c.display},
+                            {"view", c.view},
                             {"frames", frames},
-                            {"outputs", outputs},
+                            {"outputs", outputs.frames},
                             {"nonfinite_replaced", nonfinite},
-                            {"warnings", warnings}};
+                            {"warnings", warn.list()}};
   if (!o.contact_sheet.empty()) summary["contact_sheet"] = o.contact_sheet;
   if (!o.movie.empty()) summary["movie"] = o.movie;
   write_json_summary(common, summary);
   if (!common.quiet) {
     std::cerr << fmt::format("rivulet review: {} frame(s) through '{}' / '{}' from '{}'\n",
-                             frames.size(), display, view, in_space);
+                             frames.size(), c.display, c.view, c.in_space);
   }
 }
 

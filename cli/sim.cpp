@@ -1,5 +1,5 @@
-// `rivulet sim`: runs the droplet simulation (issue #3) over a frame range and writes per-frame
-// points (CSV), checkpoints and a JSON summary; resumes from a checkpoint.
+// `rivulet sim`: runs the droplet simulation (DESIGN.md "Simulation model") over a frame range and
+// writes per-frame points (CSV), checkpoints and a JSON summary; resumes from a checkpoint.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,15 +16,13 @@
 #include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/core/progress.h"
+#include "rivulet/io/map_loader.h"
 #include "rivulet/sim/checkpoint.h"
 #include "rivulet/sim/constants.h"
 #include "rivulet/sim/sim_config.h"
 #include "rivulet/sim/simulation.h"
-#if __has_include("rivulet/io/map_loader.h")
-#include "rivulet/io/map_loader.h"
-#define RIVULET_HAVE_MAP_LOADER 1
-#endif
 
 namespace rivulet::cli {
 
@@ -55,36 +53,11 @@ std::vector<int> sim_frames(const std::string& text) {
   return frames;
 }
 
-core::FramePattern output_pattern(const std::string& option, const std::string& text,
-                                  std::size_t n_frames) {
-  core::FramePattern p = core::FramePattern::parse(text);
-  if (!p.has_token() && n_frames > 1) {
-    throw UsageError(
-        fmt::format("{} '{}' has no frame token (####, %04d or @) but {} frames are "
-                    "simulated",
-                    option, text, n_frames));
-  }
-  return p;
-}
-
-// A map path from the config, relative to the config file's folder.
-std::string config_relative(const std::string& config_path, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return path;
-  return (std::filesystem::path(config_path).parent_path() / p).string();
-}
-
-sim::Map2D load_map_for(const std::string& key, const std::string& config_path,
+// A map named by a config key, its path relative to the file that set the key.
+sim::Map2D load_map_for(const std::string& key, const core::Config& config,
                         const std::string& path) {
   if (path.empty()) return {};
-#ifdef RIVULET_HAVE_MAP_LOADER
-  return with_context(key, [&] { return io::load_map(config_relative(config_path, path)); });
-#else
-  throw IoError(
-      fmt::format("{}: {}: loading maps needs the io module's map loader, which this "
-                  "build lacks",
-                  key, config_relative(config_path, path)));
-#endif
+  return with_context(key, [&] { return io::load_map(config.path_from(key, path)); });
 }
 
 std::string points_csv(const sim::Simulation& sim) {
@@ -174,51 +147,35 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
                                  frames.front(), params.time.start_frame));
   }
   std::optional<core::FramePattern> points, checkpoint;
-  if (!o.points.empty()) points = output_pattern("--points", o.points, frames.size());
+  if (!o.points.empty()) points = core::output_pattern("--points", o.points, frames.size());
   if (!o.checkpoint.empty()) {
-    checkpoint = output_pattern("--checkpoint", o.checkpoint, frames.size());
+    checkpoint = core::output_pattern("--checkpoint", o.checkpoint, frames.size());
   }
   if (o.checkpoint_every < 1) {
     throw UsageError(fmt::format("--checkpoint-every {} must be at least 1", o.checkpoint_every));
   }
-  // Inputs are never overwritten: no frame's points or checkpoint may name an input.
-  for (const std::optional<core::FramePattern>* pattern : {&points, &checkpoint}) {
-    if (!*pattern) continue;
-    for (const std::string& input : {o.config, o.resume}) {
-      if (input.empty()) continue;
-      const auto in = std::filesystem::weakly_canonical(input);
-      for (const int frame : frames) {
-        if (std::filesystem::weakly_canonical((*pattern)->expand(frame)) == in) {
-          throw UsageError(
-              fmt::format("output {} of frame {} is the input {}; refusing to "
-                          "overwrite an input",
-                          (*pattern)->expand(frame), frame, input));
-        }
-      }
-    }
-  }
-  if (points) core::check_writable(points->expand(frames.front()));
-  if (checkpoint) core::check_writable(checkpoint->expand(frames.front()));
-  if (!common.json_path.empty()) core::check_writable(common.json_path);
   SimOutputContext output_context = output_context_of(params);
   output_context.config_hash = hash;
   output_context.command_line = common.command_line;
-  output_context.inputs = {o.config, o.resume};
-  for (const std::string* map :
-       {&params.surface.affinity_map, &params.rain.emit_mask, &params.wind.flow_map})
-    if (!map->empty()) output_context.inputs.push_back(config_relative(o.config, *map));
   SimOutputs outputs(o.outputs, std::move(output_context), frames);
 
+  const std::vector<std::pair<const char*, const std::string*>> map_keys = {
+      {"surface.affinity_map", &params.surface.affinity_map},
+      {"rain.emit_mask", &params.rain.emit_mask},
+      {"wind.flow_map", &params.wind.flow_map}};
+  core::RunFiles files;
+  files.input("--config", o.config).input("--resume", o.resume);
+  for (const auto& [key, path] : map_keys) files.input(key, config.path_from(key, *path));
+  if (points) files.output("--points", *points, frames);
+  if (checkpoint) files.output("--checkpoint", *checkpoint, frames);
+  outputs.add_outputs(files, frames);
+  files.output("--json", common.json_path);
+  files.check({o.outputs.no_clobber});
+
   sim::SimMaps maps;
-  maps.affinity = load_map_for("surface.affinity_map", o.config, params.surface.affinity_map);
-  maps.emit_mask = load_map_for("rain.emit_mask", o.config, params.rain.emit_mask);
-  maps.flow = load_map_for("wind.flow_map", o.config, params.wind.flow_map);
-  if (!maps.flow.empty() && maps.flow.channels < 2) {
-    throw IoError(
-        fmt::format("wind.flow_map: {}: has {} channel; a flow map needs 2 (air "
-                    "velocity x, y)",
-                    config_relative(o.config, params.wind.flow_map), maps.flow.channels));
-  }
+  maps.affinity = load_map_for("surface.affinity_map", config, params.surface.affinity_map);
+  maps.emit_mask = load_map_for("rain.emit_mask", config, params.rain.emit_mask);
+  maps.flow = load_map_for("wind.flow_map", config, params.wind.flow_map);
   sim::Simulation sim(params, std::move(maps));
 
   if (!o.resume.empty()) {

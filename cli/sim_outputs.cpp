@@ -1,21 +1,16 @@
-// Per-frame outputs of `rivulet sim` (issue #4): AOV EXRs from the field rasteriser, VDB level
-// sets from the same height field.
+// Per-frame outputs of `rivulet sim` (DESIGN.md "Per-frame outputs"): AOV EXRs from the field
+// rasteriser, VDB level sets from the same height field.
 #include "cli/sim_outputs.h"
 
 #include <cmath>
-#include <filesystem>
-#include <set>
 
 #include <fmt/format.h>
 
-#include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/version.h"
 #include "rivulet/field/height_field.h"
 
 namespace rivulet::cli {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -23,40 +18,6 @@ constexpr int kMaxResolution = 32768;
 constexpr int kDefaultWidth = 1024;
 constexpr double kDefaultVoxelMm = 0.25;
 constexpr double kMinVoxelMm = 0.001, kMaxVoxelMm = 100;
-
-core::FramePattern frame_pattern(const std::string& option, const std::string& text,
-                                 std::size_t n_frames) {
-  core::FramePattern p = with_context(option, [&] { return core::FramePattern::parse(text); });
-  if (!p.has_token() && n_frames > 1)
-    throw UsageError(
-        fmt::format("{} '{}' has no frame token (####, %04d or @) but {} frames are simulated",
-                    option, text, n_frames));
-  return p;
-}
-
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
-}
-
-// Every frame's path: writable folder, not an input, not existing under --no-clobber.
-void check_outputs(const std::string& option, const core::FramePattern& p,
-                   const std::vector<int>& frames, const SimOutputContext& context,
-                   bool no_clobber) {
-  std::set<std::string> folders;
-  for (int frame : frames) {
-    const std::string path = p.expand(frame);
-    const std::string folder = fs::path(path).parent_path().string();
-    if (folders.insert(folder).second) with_context(option, [&] { core::check_writable(path); });
-    for (const std::string& in : context.inputs)
-      if (!in.empty() && same_file(path, in))
-        throw UsageError(fmt::format("{} '{}' would overwrite the input '{}'", option, path, in));
-    std::error_code ec;
-    if (no_clobber && fs::exists(path, ec))
-      throw IoError(fmt::format("{}: '{}' exists and --no-clobber is given", option, path));
-  }
-}
 
 }  // namespace
 
@@ -91,8 +52,7 @@ SimOutputContext output_context_of(const sim::SimParams& p) {
   SimOutputContext c;
   c.pane_width_m = p.pane.width_m;
   c.pane_height_m = p.pane.height_m;
-  c.drops_side =
-      p.pane.drops_side == sim::DropsSide::Near ? field::DropsFace::Near : field::DropsFace::Far;
+  c.drops_side = p.pane.drops_side;
   c.glass_thickness_m = p.pane.glass_thickness_m;
   c.fps = p.time.fps;
   return c;
@@ -118,12 +78,12 @@ SimOutputs::SimOutputs(SimOutputOptions options, SimOutputContext context,
   } else {
     std::tie(width_, height_) = parse_resolution("--resolution", options_.resolution);
   }
-  aov_ = frame_pattern("--aov", options_.aov, frames.size());
-  check_outputs("--aov", *aov_, frames, context_, options_.no_clobber);
-  if (vdb_)
-    for (int frame : frames)
-      if (same_file(vdb_->expand(frame), aov_->expand(frame)))
-        throw UsageError(fmt::format("--vdb and --aov both write '{}'", vdb_->expand(frame)));
+  aov_ = core::output_pattern("--aov", options_.aov, frames.size());
+}
+
+void SimOutputs::add_outputs(core::RunFiles& files, const std::vector<int>& frames) const {
+  if (aov_) files.output("--aov", *aov_, frames);
+  if (vdb_) files.output("--vdb", *vdb_, frames);
 }
 
 void SimOutputs::setup_vdb(const std::vector<int>& frames) {
@@ -139,8 +99,7 @@ void SimOutputs::setup_vdb(const std::vector<int>& frames) {
   vdb_options_.voxel_m = voxel_mm * 1e-3;
   vdb_options_.velocity = options_.vdb_velocity;
   vdb_options_.points = options_.vdb_points;
-  vdb_ = frame_pattern("--vdb", options_.vdb, frames.size());
-  check_outputs("--vdb", *vdb_, frames, context_, options_.no_clobber);
+  vdb_ = core::output_pattern("--vdb", options_.vdb, frames.size());
 }
 
 void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,

@@ -1,11 +1,12 @@
 /// @file sim_outputs.h
-/// @brief The per-frame outputs of `rivulet sim` (DESIGN.md "Per-frame outputs", issue #4): the
-/// options, their checks before the simulation starts (patterns, writable folders, --no-clobber,
-/// outputs that name inputs), and writing one frame's files from the simulation state.
+/// @brief The per-frame outputs of `rivulet sim` (DESIGN.md "Per-frame outputs"): the options,
+/// their checks before the simulation starts (patterns, resolution, voxel size; the paths go
+/// through the command's one output check, core/output_check.h), and writing one frame's files
+/// from the simulation state.
 ///
 /// Extending: a new output adds its fields to SimOutputOptions, its flags in
-/// add_sim_output_options, its checks in the SimOutputs constructor and its writer call in
-/// SimOutputs::write_frame.
+/// add_sim_output_options, its checks in the SimOutputs constructor, its files in add_outputs and
+/// its writer call in SimOutputs::write_frame.
 #pragma once
 
 #include <optional>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rivulet/core/frames.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/io/aov_writer.h"
 #include "rivulet/io/vdb_writer.h"
@@ -47,12 +49,11 @@ void add_sim_output_options(CLI::App& cmd, SimOutputOptions& options);
 /// What the writers need to know about the pane and the run (from the sim's params).
 struct SimOutputContext {
   double pane_width_m = 0, pane_height_m = 0;
-  field::DropsFace drops_side = field::DropsFace::Far;
+  sim::DropsSide drops_side = sim::DropsSide::Far;
   double glass_thickness_m = 0;
   double fps = 24;
   std::string config_hash;
   std::string command_line;
-  std::vector<std::string> inputs;  ///< files the run reads (config, maps): never overwritten
 };
 
 /// The pane part of a context, from the simulation's parameters.
@@ -60,9 +61,12 @@ SimOutputContext output_context_of(const sim::SimParams& params);
 
 class SimOutputs {
  public:
-  /// Checks everything that can be checked before simulating `frames`: throws UsageError or
-  /// IoError naming the option and the path at fault.
+  /// Checks the options of the outputs of `frames` (patterns, resolution, voxel size): throws
+  /// UsageError or OutputError naming the option.
   SimOutputs(SimOutputOptions options, SimOutputContext context, const std::vector<int>& frames);
+
+  /// Lists the files written for `frames` (--aov, --vdb) for the command's output check.
+  void add_outputs(core::RunFiles& files, const std::vector<int>& frames) const;
 
   bool any() const { return aov_.has_value() || vdb_.has_value(); }
   /// Writes the outputs of `frame` from the current drops and surface grid.

@@ -1,4 +1,4 @@
-// Benchmark: rasterise and write one 2048x1152 AOV frame of ~10k drops (issue #4), next to the
+// Benchmark: rasterise and write one 2048x1152 AOV frame of ~10k drops, next to the
 // I/O floor measured by tests/bench/aov_vs_oiiotool.sh (oiiotool writing the same channels,
 // types, compression and pixels). The last file written stays at $RIVULET_BENCH_AOV
 // (default /tmp/rivulet_aov_bench.exr) for that script.

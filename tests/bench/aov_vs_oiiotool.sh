@@ -2,7 +2,7 @@
 # Rasterise + write of one 2048x1152 AOV frame with 10k drops (aov_bench) against the I/O floor:
 # oiiotool writing the same pixels with the same channels, types (half, thickness/mass float) and
 # compression (zip). The two are run alternately so they share the machine's load; medians of
-# RUNS runs and their ratio are printed (issue #4: target <= 1.3x).
+# RUNS runs and their ratio are printed (target <= 1.3x, docs/benchmarks.md).
 # Usage: tests/bench/aov_vs_oiiotool.sh BUILD_DIR [RUNS]   (BUILD_DIR configured with
 #        -DRIVULET_BUILD_BENCHMARKS=ON and the aov_bench target built)
 set -euo pipefail

@@ -1,5 +1,5 @@
 // Benchmark: convert one 2K plate (2048x1556) from ARRI LogC3 (EI800) to ACEScg in place with
-// color::ColorSystem (issue 5), next to `oiiotool --colorconvert` on the same frame and config,
+// color::ColorSystem, next to `oiiotool --colorconvert` on the same frame and config,
 // measured by tests/bench/color_vs_oiiotool.sh. The plate is $RIVULET_BENCH_PLATE (written by
 // that script), or a made-up LogC-range frame when it is not set.
 #include <cmath>

@@ -1,7 +1,7 @@
 #!/bin/bash
 # 2K plate from ARRI LogC3 (EI800) to ACEScg: rivulet's ColorSystem::convert (color_bench)
-# against `oiiotool --colorconvert` on the same frame and the same config (issue 5: target
-# <= 1.2x). The frame is the Beachball plate resized to 2048x1556 and encoded to LogC3 by
+# against `oiiotool --colorconvert` on the same frame and the same config (target
+# <= 1.2x, docs/benchmarks.md). The frame is the Beachball plate resized to 2048x1556 and encoded to LogC3 by
 # oiiotool. oiiotool reads first (-i:now=1), so its --runstats "colorconvert" line is the
 # conversion alone; OIIO's Python ImageBufAlgo.colorconvert is timed too, in-process, for a
 # figure with more digits. Runs alternate so they share the machine's load; medians of RUNS.

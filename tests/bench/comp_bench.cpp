@@ -1,4 +1,4 @@
-// Benchmarks of one 2K comp frame in the working space (issue #6): refract, refract with
+// Benchmarks of one 2K comp frame in the working space: refract, refract with
 // defocus, distort, and raytrace (meshing the level set of 10k caps and tracing), on the drop
 // layout of the acceptance check (a 100 x 100 grid of 2-10 uL drops on a 0.4 m pane). The whole
 // command, side by side with oiiotool's warp pipeline, is tests/bench/comp_vs_oiiotool.sh.
@@ -84,7 +84,7 @@ BENCHMARK(BM_RefractDefocus2K)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Distort2K(benchmark::State& state) {
   const Shot& s = shot();
-  auto optics = make_drop_optics(CompMode::distort, OpticsContext{s.geometry, s.water, {}});
+  auto optics = make_drop_optics(CompMode::Distort, OpticsContext{s.geometry, s.water, {}});
   run_frame(state, *optics, s.geometry);
 }
 BENCHMARK(BM_Distort2K)->Unit(benchmark::kMillisecond)->UseRealTime();

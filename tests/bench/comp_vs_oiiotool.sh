@@ -2,8 +2,8 @@
 # `rivulet comp --mode refract` on one 2K Beachball frame with ~10k drops (the acceptance
 # check's layout: a 100 x 100 grid of 2-10 uL drops on a 0.4 m pane, trails on, RGBA out, LogC3
 # in, ACEScg out) against oiiotool doing the nearest equivalent work on the same frame:
-# colorconvert in, --st_warp:flip_t=1 with the comp's own STMap, colorconvert out (issue #6:
-# target <= 1.0x), and the plain read-and-write floor (`oiiotool plate -o out.exr`). Also the
+# colorconvert in, --st_warp:flip_t=1 with the comp's own STMap, colorconvert out (target
+# <= 1.0x, docs/benchmarks.md), and the plain read-and-write floor (`oiiotool plate -o out.exr`). Also the
 # cost of defocus (--fstop 2.8) and `--mode raytrace` (target <= 3x). Runs alternate so they
 # share the machine's load; medians.
 # Usage: tests/bench/comp_vs_oiiotool.sh BUILD_DIR [RUNS]   (the `rivulet` target built)

@@ -1,5 +1,5 @@
 /// @file drop_scene.h
-/// @brief The benchmarks' frame of drops (issue #4): ~10k drops on a 1 m x 0.5625 m pane
+/// @brief The benchmarks' frame of drops: ~10k drops on a 1 m x 0.5625 m pane
 /// (0.1-20 uL, log-uniform; 55-80 degree contact angles; a fifth of them moving), film on 30 % of
 /// a 200 x 112 surface grid, and the AOV header of frame 1. Deterministic (seed 42).
 #pragma once

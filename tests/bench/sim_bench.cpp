@@ -1,4 +1,4 @@
-// Benchmark: the droplet simulation on the issue #3 scene - N drops of 2-10 uL started 6 mm
+// Benchmark: the droplet simulation on the sim-speed scene - N drops of 2-10 uL started 6 mm
 // apart on a vertical coated pane (105/80 degrees), 24 fps x 8 substeps, one thread - reporting
 // droplet-substeps per second (N x substeps simulated per second of wall time, as the
 // sim-speed acceptance check counts them) and live drop-substeps per second (the drops actually

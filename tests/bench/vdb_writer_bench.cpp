@@ -1,4 +1,4 @@
-// Benchmark: one frame's VDB of ~10k drops (issue #4): building the `droplets` level set from the
+// Benchmark: one frame's VDB of ~10k drops: building the `droplets` level set from the
 // height field (BM_BuildLevelSet) and writing the whole file through core::AtomicFile
 // (BM_WriteVdb), at the default 0.25 mm voxel and at coarser voxels. The file is left at
 // $RIVULET_BENCH_VDB (default /tmp/rivulet_vdb_bench.vdb) for `vdb_print`.

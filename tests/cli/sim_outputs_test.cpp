@@ -1,5 +1,6 @@
-// Whole-command tests of `rivulet sim`'s per-frame outputs (issue #4), read back by tools no one
-// here wrote: OpenImageIO's Python module (/usr/bin/python3), exrheader and oiiotool.
+// Whole-command tests of `rivulet sim`'s per-frame outputs (DESIGN.md "Per-frame outputs"), read
+// back by tools no one here wrote: OpenImageIO's Python module (/usr/bin/python3), exrheader and
+// oiiotool.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -150,7 +151,7 @@ TEST(SimAov, NoClobberRefusesExistingFramesBeforeStarting) {
   const ShellResult r = run_shell(
       "rivulet sim --config c.yaml --frames 1-2 --aov a.####.exr --no-clobber -q", dir.path());
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.output, HasSubstr("--aov: 'a.0002.exr' exists and --no-clobber is given"));
+  EXPECT_THAT(r.output, HasSubstr("--aov 'a.0002.exr' exists and --no-clobber is given"));
   EXPECT_FALSE(fs::exists(dir.path() / "a.0001.exr"));
   EXPECT_EQ(read_text(dir.path() / "a.0002.exr"), "keep me");
   // Without --no-clobber the frame is overwritten (farm retries rely on it).

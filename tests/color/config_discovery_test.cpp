@@ -41,7 +41,7 @@ class ScopedOcioEnv {
 TEST(ConfigDiscovery, WithoutOcioTheProjectConfigOfTheSourceTreeIsUsed) {
   ScopedOcioEnv env(nullptr);
   const auto choice = find_config();
-  EXPECT_EQ(choice.source, ConfigSource::project);
+  EXPECT_EQ(choice.source, ConfigSource::Project);
   EXPECT_EQ(std::filesystem::canonical(choice.path),
             std::filesystem::canonical(testing::project_config_path()));
 }
@@ -61,14 +61,14 @@ TEST(ConfigDiscovery, OcioEnvironmentVariableWins) {
   ScopedOcioEnv env(other.c_str());
   const auto choice = find_config();
   EXPECT_EQ(choice.path, other);
-  EXPECT_EQ(choice.source, ConfigSource::environment);
+  EXPECT_EQ(choice.source, ConfigSource::Environment);
   EXPECT_EQ(choice.describe(), "$OCIO");
 }
 
 TEST(ConfigDiscovery, ExplicitPathBeatsTheEnvironment) {
   ScopedOcioEnv env("/nonexistent/env.ocio");
   const auto choice = find_config(testing::project_config_path());
-  EXPECT_EQ(choice.source, ConfigSource::command_line);
+  EXPECT_EQ(choice.source, ConfigSource::CommandLine);
   EXPECT_EQ(choice.path, testing::project_config_path());
 }
 
@@ -94,7 +94,7 @@ TEST(ConfigDiscovery, MissingFilesAreErrorsNamingThem) {
 
 TEST(ConfigDiscovery, AnEmptyOcioVariableIsIgnored) {
   ScopedOcioEnv env("");
-  EXPECT_EQ(find_config().source, ConfigSource::project);
+  EXPECT_EQ(find_config().source, ConfigSource::Project);
 }
 
 }  // namespace

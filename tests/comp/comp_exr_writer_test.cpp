@@ -101,7 +101,7 @@ TEST(CompExrWriter, KeepsWindowsMetadataAndChannels) {
   Shot s;
   s.plate = blank_image({0, 0, 399, 199}, {40, 30, 350, 170});
   std::fill(s.plate.rgba.begin(), s.plate.rgba.end(), 0.5f);
-  add_cap(s.water, 0.02, 0.02, 0.01, 60, field::DropsFace::Far);
+  add_cap(s.water, 0.02, 0.02, 0.01, 60, sim::DropsSide::Far);
   const CompResult r = s.run();
   Imf::Header header;
   Imf::addTimeCode(header, Imf::TimeCode(1, 2, 3, 4));
@@ -130,8 +130,8 @@ TEST(CompExrWriter, KeepsWindowsMetadataAndChannels) {
 TEST(CompExrWriter, StmapThroughOiiotoolMatchesTheCompInsideDrops) {
   if (std::system("oiiotool --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no oiiotool";
   Shot s;
-  add_cap(s.water, 0.12, 0.1, 0.03, 60, field::DropsFace::Far);
-  add_cap(s.water, 0.28, 0.08, 0.025, 45, field::DropsFace::Far);
+  add_cap(s.water, 0.12, 0.1, 0.03, 60, sim::DropsSide::Far);
+  add_cap(s.water, 0.28, 0.08, 0.025, 45, sim::DropsSide::Far);
   const CompResult r = s.run();
   const fs::path dir = temp_dir();
   const std::string comp = (dir / "comp.exr").string(), plate = (dir / "plate.exr").string();

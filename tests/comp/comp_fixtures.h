@@ -48,13 +48,13 @@ inline io::Plate coordinate_plate(const io::PixelBox& display, const io::PixelBo
 /// One spherical cap of base radius `a_m` and contact angle `theta_deg` centred at pane point
 /// (cx, cy), on the given side, rasterised into texels (hard edge).
 inline void add_cap(WaterField& field, double cx, double cy, double a_m, double theta_deg,
-                    field::DropsFace side) {
+                    sim::DropsSide side) {
   const double theta = theta_deg * M_PI / 180.0;
   const double radius = a_m / std::sin(theta);
   const double centre_below = radius * std::cos(theta);  // sphere centre below the glass face
   const double tw = field.pane_width_m() / field.width();
   const double th = field.pane_height_m() / field.height();
-  const double sign = side == field::DropsFace::Far ? -1.0 : 1.0;
+  const double sign = side == sim::DropsSide::Far ? -1.0 : 1.0;
   for (int j = 0; j < field.height(); ++j) {
     for (int i = 0; i < field.width(); ++i) {
       const double x = (i + 0.5) * tw, y = field.pane_height_m() - (j + 0.5) * th;
@@ -119,7 +119,7 @@ inline openvdb::FloatGrid::Ptr cap_level_set(double cx, double cy, double face, 
   return grid;
 }
 
-inline GlassSpec glass(double w, double h, field::DropsFace side = field::DropsFace::Far) {
+inline GlassSpec glass(double w, double h, sim::DropsSide side = sim::DropsSide::Far) {
   GlassSpec g;
   g.pane_width_m = w;
   g.pane_height_m = h;

@@ -193,7 +193,7 @@ TEST_F(CompJobTest, RaytraceFrameAloneEqualsTheSequenceBitForBit) {
   write_plates(path("plate.####.exr"), 1, 3);
   write_aovs(path("a.####.exr"), 1, 3, false, path("d.####.vdb"));
   CompJob seq = job(path("a.####.exr"), path("seq/o.####.exr"), "1-3");
-  seq.mode = CompMode::raytrace;
+  seq.mode = CompMode::Raytrace;
   seq.vdb = path("d.####.vdb");
   CompJob alone = seq;
   alone.out = path("alone/o.####.exr");
@@ -219,7 +219,7 @@ TEST_F(CompJobTest, RaytraceDamagedVdbIsNamedWithItsFrame) {
     fs::resize_file(v2, size / 2);
   }
   CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1-2");
-  j.mode = CompMode::raytrace;
+  j.mode = CompMode::Raytrace;
   j.vdb = path("d.####.vdb");
   try {
     run_comp_job(j);

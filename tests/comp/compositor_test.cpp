@@ -50,7 +50,7 @@ TEST(Compositor, DryPaneGivesThePlateBack) {
 
 TEST(Compositor, GradientIsInvertedInsideAHemisphere) {
   Frame f;
-  add_cap(f.water, 0.2, 0.1, 0.02, 90, field::DropsFace::Far);  // 20 px radius
+  add_cap(f.water, 0.2, 0.1, 0.02, 90, sim::DropsSide::Far);  // 20 px radius
   const CompResult r = f.run();
   // Red rises with x on the plate; through the drop it falls with x near the axis.
   const int y = 100;
@@ -66,7 +66,7 @@ TEST(Compositor, GradientIsInvertedInsideAHemisphere) {
 
 TEST(Compositor, RimsAreDarkAndLayersCarryCoverage) {
   Frame f;
-  add_cap(f.water, 0.2, 0.1, 0.02, 90, field::DropsFace::Far);
+  add_cap(f.water, 0.2, 0.1, 0.02, 90, sim::DropsSide::Far);
   f.layers = {true, true, true};
   const CompResult r = f.run();
   // Near the rim (total internal reflection) the drop shows only the dim environment.
@@ -133,8 +133,8 @@ TEST(Compositor, NoNaNOrInfFromDegenerateWater) {
 
 TEST(Compositor, SameBitsWhateverTheThreadCount) {
   Frame f;
-  add_cap(f.water, 0.1, 0.1, 0.01, 70, field::DropsFace::Far);
-  add_cap(f.water, 0.3, 0.05, 0.015, 90, field::DropsFace::Far);
+  add_cap(f.water, 0.1, 0.1, 0.01, 70, sim::DropsSide::Far);
+  add_cap(f.water, 0.3, 0.05, 0.015, 90, sim::DropsSide::Far);
   for (int i = 0; i < 400; ++i) f.water.wetness[f.water.index(i, 150)] = 0.8f;
   f.layers = {true, true, true};
   CompResult one, many;
@@ -149,7 +149,7 @@ TEST(Compositor, SameBitsWhateverTheThreadCount) {
 TEST(Compositor, DataWindowGrowsToHoldTheDrops) {
   Frame f;
   f.plate = blank_image({0, 0, 399, 199}, {100, 50, 300, 150});
-  add_cap(f.water, 0.03, 0.03, 0.01, 60, field::DropsFace::Far);  // bottom-left, off the plate
+  add_cap(f.water, 0.03, 0.03, 0.01, 60, sim::DropsSide::Far);  // bottom-left, off the plate
   const CompResult r = f.run();
   EXPECT_TRUE(contains(r.beauty.data_window, f.plate.data_window));
   EXPECT_LE(r.beauty.data_window.min_x, 20);
@@ -158,7 +158,7 @@ TEST(Compositor, DataWindowGrowsToHoldTheDrops) {
 
 TEST(Compositor, FogIsClearedByWater) {
   Frame f;
-  add_cap(f.water, 0.2, 0.1, 0.02, 40, field::DropsFace::Far);
+  add_cap(f.water, 0.2, 0.1, 0.02, 40, sim::DropsSide::Far);
   f.look.fog = 0.8;
   const CompResult r = f.run();
   // Fog pulls the red gradient towards its blurred mean (0.5): the left edge brightens...
@@ -169,7 +169,7 @@ TEST(Compositor, FogIsClearedByWater) {
 
 TEST(Compositor, DefocusSpreadsTheDropsAndKeepsTheirAlpha) {
   Frame f;
-  add_cap(f.water, 0.2, 0.1, 0.01, 60, field::DropsFace::Far);
+  add_cap(f.water, 0.2, 0.1, 0.01, 60, sim::DropsSide::Far);
   f.layers.drops = true;
   const CompResult sharp = f.run();
   f.geometry = PaneGeometry(400, 200, glass(0.4, 0.2), CameraSpec{35, 36, 2.8, std::nullopt});
@@ -185,7 +185,7 @@ TEST(Compositor, DefocusSpreadsTheDropsAndKeepsTheirAlpha) {
 
 TEST(Compositor, TintAbsorbsWithThickness) {
   Frame f;
-  add_cap(f.water, 0.2, 0.1, 0.02, 30, field::DropsFace::Far);
+  add_cap(f.water, 0.2, 0.1, 0.02, 30, sim::DropsSide::Far);
   f.look.tint = std::array<float, 3>{1.0f, 0.2f, 0.2f};
   const CompResult tinted = f.run();
   f.look.tint.reset();

@@ -51,9 +51,9 @@ TEST(PaneGeometry, AspectMismatchIsAnErrorUnlessFitted) {
   EXPECT_THAT([] { PaneGeometry(200, 100, pane(0.4, 0.3), CameraSpec{}); },
               testing::ThrowsMessage<ValueError>(testing::HasSubstr("--fit")));
   EXPECT_NO_THROW(PaneGeometry(200, 100, pane(0.4, 0.201), CameraSpec{}));  // 0.5 %
-  const PaneGeometry w(200, 100, pane(0.4, 0.3), CameraSpec{}, FitMode::width);
+  const PaneGeometry w(200, 100, pane(0.4, 0.3), CameraSpec{}, FitMode::Width);
   EXPECT_NEAR(w.pixel_to_pane(0, 0).y, 0.15 + 0.1, 1e-12);  // centred vertically, 2 mm/px
-  const PaneGeometry h(200, 100, pane(0.4, 0.3), CameraSpec{}, FitMode::height);
+  const PaneGeometry h(200, 100, pane(0.4, 0.3), CameraSpec{}, FitMode::Height);
   EXPECT_NEAR(h.pixel_to_pane(0, 0).x, 0.2 - 0.3, 1e-12);  // 3 mm/px, centred horizontally
 }
 
@@ -69,9 +69,7 @@ TEST(PaneGeometry, CircleOfConfusionThinLens) {
 }
 
 TEST(PaneGeometry, ParsesNames) {
-  EXPECT_EQ(parse_drops_side("near"), field::DropsFace::Near);
-  EXPECT_THROW(parse_drops_side("inside"), ValueError);
-  EXPECT_EQ(parse_fit_mode("stretch"), FitMode::stretch);
+  EXPECT_EQ(parse_fit_mode("stretch"), FitMode::Stretch);
   EXPECT_THROW(parse_fit_mode("crop"), ValueError);
 }
 

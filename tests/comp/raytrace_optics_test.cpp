@@ -25,7 +25,7 @@ struct Scene {
 TEST(RaytraceOptics, AgreesWithRefractOnAFlatCap) {
   Scene s;
   const double a = 0.003, theta = 25, t = s.geometry.glass().thickness_m;
-  add_cap(s.water, 0.02, 0.01, a, theta, field::DropsFace::Far);
+  add_cap(s.water, 0.02, 0.01, a, theta, sim::DropsSide::Far);
   auto grid = cap_level_set(0.02, 0.01, -t, a, theta, -1.0, 0.5e-4);
   auto mesh = std::make_shared<DropletMesh>(*grid, -t);
   ASSERT_GT(mesh->triangle_count(), 100u);
@@ -69,7 +69,7 @@ TEST(RaytraceOptics, CleanGlassWhereTheMeshHasNoWater) {
 TEST(RaytraceOptics, HemisphereRimIsTotallyReflected) {
   Scene s;
   const double a = 0.003, t = s.geometry.glass().thickness_m;
-  add_cap(s.water, 0.02, 0.01, a, 90, field::DropsFace::Far);
+  add_cap(s.water, 0.02, 0.01, a, 90, sim::DropsSide::Far);
   auto grid = cap_level_set(0.02, 0.01, -t, a, 89.9, -1.0, 0.5e-4);
   const RaytraceOptics ray(OpticsContext{s.geometry, s.water, {}},
                            std::make_shared<DropletMesh>(*grid, -t));

@@ -32,7 +32,7 @@ TEST(RefractOptics, DryGlassSeesItsOwnPixel) {
 
 TEST(RefractOptics, HemisphereInvertsAndMinifies) {
   Scene s;
-  add_cap(s.water, 0.02, 0.01, 0.004, 90, field::DropsFace::Far);  // 20 px radius at the centre
+  add_cap(s.water, 0.02, 0.01, 0.004, 90, sim::DropsSide::Far);  // 20 px radius at the centre
   const RefractOptics optics(OpticsContext{s.geometry, s.water, {}});
   const DropSample left = optics.trace(95.5, 50.5), right = optics.trace(104.5, 50.5);
   ASSERT_TRUE(left.wet && right.wet);
@@ -50,7 +50,7 @@ TEST(RefractOptics, DeviationMatchesSnellAtOnePoint) {
   // asin(1.333 r / R): deviation delta. It lands delta * (10 m - ...) off on the scene plane.
   Scene s;
   const double radius = 0.004, r = 0.001;
-  add_cap(s.water, 0.02 - r, 0.01, radius, 90, field::DropsFace::Far);
+  add_cap(s.water, 0.02 - r, 0.01, radius, 90, sim::DropsSide::Far);
   const RefractOptics optics(OpticsContext{s.geometry, s.water, {}});
   const DropSample d = optics.trace(100.0, 50.0);
   ASSERT_TRUE(d.wet);
@@ -68,7 +68,7 @@ TEST(RefractOptics, DeviationMatchesSnellAtOnePoint) {
 
 TEST(RefractOptics, SteepRimIsTotallyReflected) {
   Scene s;
-  add_cap(s.water, 0.02, 0.01, 0.004, 90, field::DropsFace::Far);
+  add_cap(s.water, 0.02, 0.01, 0.004, 90, sim::DropsSide::Far);
   const RefractOptics optics(OpticsContext{s.geometry, s.water, {}});
   // 17.5 px from the centre, plus 1.5 px of shift through the glass: the surface is tilted
   // asin(0.95) = 72 deg > critical 48.6 deg.
@@ -83,8 +83,8 @@ TEST(RefractOptics, SteepRimIsTotallyReflected) {
 
 TEST(RefractOptics, NearSideDropAlsoInverts) {
   WaterField water(200, 100, 0.04, 0.02);
-  const PaneGeometry g(200, 100, glass(0.04, 0.02, field::DropsFace::Near), CameraSpec{});
-  add_cap(water, 0.02, 0.01, 0.004, 60, field::DropsFace::Near);
+  const PaneGeometry g(200, 100, glass(0.04, 0.02, sim::DropsSide::Near), CameraSpec{});
+  add_cap(water, 0.02, 0.01, 0.004, 60, sim::DropsSide::Near);
   const RefractOptics optics(OpticsContext{g, water, {}});
   const DropSample left = optics.trace(95.5, 50.5), right = optics.trace(104.5, 50.5);
   ASSERT_TRUE(left.wet && right.wet);
@@ -93,7 +93,7 @@ TEST(RefractOptics, NearSideDropAlsoInverts) {
 
 TEST(DistortOptics, LensOffsetHasTheSignOfRefraction) {
   Scene s;
-  add_cap(s.water, 0.02, 0.01, 0.004, 40, field::DropsFace::Far);
+  add_cap(s.water, 0.02, 0.01, 0.004, 40, sim::DropsSide::Far);
   OpticsSettings settings;
   settings.distort_noise_px = 0;
   const DistortOptics distort(OpticsContext{s.geometry, s.water, settings});

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "error_text.h"
+
 namespace rivulet::core {
 namespace {
 
@@ -16,12 +18,7 @@ ConfigNode parse(const std::string& yaml) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    parse(yaml);
-  } catch (const YamlError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_text<YamlError>([&] { parse(yaml); });
 }
 
 ConfigNode scalar(const std::string& text) {

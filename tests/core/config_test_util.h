@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "error_text.h"
 #include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
 
@@ -43,12 +44,7 @@ inline ResolvedConfig resolve(const std::string& yaml) {
 // The message of the ConfigError that f() throws, or "no error".
 template <class F>
 std::string what_of(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
+  return rivulet::test::error_text<ConfigError>(std::forward<F>(f));
 }
 
 inline std::string error_of(const std::string& yaml) {

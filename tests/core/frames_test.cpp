@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "error_text.h"
 #include "rivulet/core/error.h"
 
 namespace rivulet::core {
@@ -16,12 +17,7 @@ namespace {
 using Frames = std::vector<int>;
 
 std::string frame_error(const std::string& text) {
-  try {
-    parse_frame_list(text);
-  } catch (const FrameError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_text<FrameError>([&] { parse_frame_list(text); });
 }
 
 TEST(FrameList, SingleFrames) {
@@ -151,6 +147,15 @@ TEST(FramePattern, FramesOnDisk) {
   EXPECT_TRUE(FramePattern::parse((dir / "none" / "x.####.exr").string()).frames_on_disk().empty());
   EXPECT_THROW(FramePattern::parse((dir / "v##" / "x.exr").string()).frames_on_disk(), FrameError);
   fs::remove_all(dir);
+}
+
+TEST(DescribeFrames, RunsOfConsecutiveFramesBecomeRanges) {
+  EXPECT_EQ(describe_frames({}), "none");
+  EXPECT_EQ(describe_frames({7}), "7");
+  EXPECT_EQ(describe_frames({1, 2, 3, 4, 6, 7, 8}), "1-4,6-8");
+  EXPECT_EQ(describe_frames({-2, -1, 0, 5, 9, 10}), "-2-0,5,9-10");
+  // The inverse of the grammar where it can be: the text parses back to the same frames.
+  EXPECT_EQ(parse_frame_list(describe_frames({1, 3, 4, 5, 10})), (Frames{1, 3, 4, 5, 10}));
 }
 
 }  // namespace

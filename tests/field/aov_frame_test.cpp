@@ -24,7 +24,7 @@ double plane_sum(const AovFrame& f, AovChannel c) {
 }
 
 // A 0.1 m square pane at 0.25 mm pixels; a 10 uL drop near the top-left corner, moving.
-class SingleDrop : public ::testing::TestWithParam<DropsFace> {
+class SingleDrop : public ::testing::TestWithParam<sim::DropsSide> {
  protected:
   const RasterSpec raster{400, 400, 0.1, 0.1};
   // Column 40 has its centre at x = 10.125 mm; row 40 at y = 100 - 10.125 mm.
@@ -47,7 +47,7 @@ class SingleDrop : public ::testing::TestWithParam<DropsFace> {
 
 TEST_P(SingleDrop, AppearsTopLeftInEveryAov) {
   const AovFrame f = render();
-  const double side = GetParam() == DropsFace::Near ? 1 : -1;
+  const double side = GetParam() == sim::DropsSide::Near ? 1 : -1;
   const sim::Cap cap = sim::cap_from_volume(10e-9, kPi / 3);
   EXPECT_FLOAT_EQ(f.at(AovChannel::Thickness, 40, 40), static_cast<float>(cap.height_m));
   EXPECT_FLOAT_EQ(f.at(AovChannel::Mask, 40, 40), 1.0f);
@@ -81,7 +81,7 @@ TEST_P(SingleDrop, ThicknessIntegratesToTheVolumePlusFilm) {
 
 TEST_P(SingleDrop, NormalsAreUnitAndPointOutwards) {
   const AovFrame f = render();
-  const double side = GetParam() == DropsFace::Near ? 1 : -1;
+  const double side = GetParam() == sim::DropsSide::Near ? 1 : -1;
   for (int j = 0; j < raster.height; ++j)
     for (int i = 0; i < raster.width; ++i) {
       const double nx = f.at(AovChannel::NormalX, i, j), ny = f.at(AovChannel::NormalY, i, j),
@@ -103,9 +103,10 @@ TEST_P(SingleDrop, NormalsAreUnitAndPointOutwards) {
   EXPECT_NEAR(rim.at(AovChannel::NormalZ, 0, 0), side * std::cos(kPi / 3), 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothFaces, SingleDrop, ::testing::Values(DropsFace::Far, DropsFace::Near),
+INSTANTIATE_TEST_SUITE_P(BothFaces, SingleDrop,
+                         ::testing::Values(sim::DropsSide::Far, sim::DropsSide::Near),
                          [](const auto& param_info) {
-                           return param_info.param == DropsFace::Near ? "near" : "far";
+                           return param_info.param == sim::DropsSide::Near ? "near" : "far";
                          });
 
 TEST(AovFrame, TwoCloseDropsAreOneShapeInMaskAndThickness) {

@@ -43,7 +43,7 @@ class AovReader : public TempDirTest {
     h.fps = 25;
     h.pane_width_m = 0.5;
     h.pane_height_m = 0.25;
-    h.drops_side = field::DropsFace::Far;
+    h.drops_side = sim::DropsSide::Far;
     h.glass_thickness_m = 0.004;
     h.version = "0.1.0";
     h.config_hash = "feed";
@@ -85,12 +85,12 @@ TEST_F(AovReader, RoundTripsPixelsAndHeader) {
   EXPECT_DOUBLE_EQ(img.header.fps, 25);
   EXPECT_FLOAT_EQ(static_cast<float>(img.header.pane_width_m), 0.5f);
   EXPECT_FLOAT_EQ(static_cast<float>(img.header.pane_height_m), 0.25f);
-  EXPECT_EQ(img.header.drops_side, field::DropsFace::Far);
+  EXPECT_EQ(img.header.drops_side, sim::DropsSide::Far);
   EXPECT_FLOAT_EQ(static_cast<float>(img.header.glass_thickness_m), 0.004f);
   EXPECT_EQ(img.header.version, "0.1.0");
   EXPECT_EQ(img.header.config_hash, "feed");
   EXPECT_EQ(img.header.command_line, "rivulet sim");
-  EXPECT_EQ(read_aov_header(path).drops_side, field::DropsFace::Far);
+  EXPECT_EQ(read_aov_header(path).drops_side, sim::DropsSide::Far);
 }
 
 TEST_F(AovReader, ReadsOnlyTheChannelsAskedFor) {

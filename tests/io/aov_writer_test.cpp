@@ -50,7 +50,7 @@ class AovWriter : public TempDirTest {
     h.fps = 24000.0 / 1001;
     h.pane_width_m = 1.2;
     h.pane_height_m = 0.8;
-    h.drops_side = field::DropsFace::Near;
+    h.drops_side = sim::DropsSide::Near;
     h.glass_thickness_m = 0.005;
     h.version = "0.1.0";
     h.config_hash = "abc123";

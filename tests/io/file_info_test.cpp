@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "rivulet/core/error.h"
 
 namespace rivulet::io {
@@ -22,12 +23,7 @@ fs::path write_bytes(const std::string& name, const std::string& bytes) {
 }
 
 std::string error_of(const std::string& path) {
-  try {
-    file_info(path);
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_text<IoError>([&] { file_info(path); });
 }
 
 TEST(FileInfo, SniffsMagicNumbersWhateverTheName) {

@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "plate_test_support.h"
 #include "rivulet/core/error.h"
 
@@ -17,18 +18,13 @@ using ::testing::HasSubstr;
 
 std::string validate_message(const PixelBox& data, const PixelBox& display,
                              const PlateLimits& limits = {}) {
-  try {
-    validate_windows(data, display, limits);
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_text<IoError>([&] { validate_windows(data, display, limits); });
 }
 
 TEST(PlateHeader, OrdinaryWindowsPass) {
-  EXPECT_EQ(validate_message({654, 245, 1564, 1120}, {0, 0, 2047, 1555}), "");
+  EXPECT_EQ(validate_message({654, 245, 1564, 1120}, {0, 0, 2047, 1555}), "no error");
   // Overscan: a data window bigger than the frame on every side, within one frame size.
-  EXPECT_EQ(validate_message({-100, -50, 2147, 1605}, {0, 0, 2047, 1555}), "");
+  EXPECT_EQ(validate_message({-100, -50, 2147, 1605}, {0, 0, 2047, 1555}), "no error");
 }
 
 TEST(PlateHeader, AFarOutDataWindowIsRefusedWithItsSize) {
@@ -48,21 +44,6 @@ TEST(PlateHeader, EmptyAndHugeWindowsAreRefused) {
   small.max_pixels = 1000;
   EXPECT_THAT(validate_message({0, 0, 99, 99}, {0, 0, 99, 99}, small),
               HasSubstr("100x100 = 10000 pixels, over the budget of 1000"));
-}
-
-TEST(PlateHeader, PrintableEscapesControlBytes) {
-  EXPECT_EQ(printable("R"), "R");
-  EXPECT_EQ(printable(std::string("a\x01\xff", 3)), "a\\x01\\xff");
-}
-
-TEST(PlateHeader, MagicNumberDecidesWhatIsExr) {
-  const auto dir = testing::temp_folder("magic");
-  Imf::Header header(4, 3);
-  testing::write_test_exr(dir + "/a.exr", header, {"R", "G", "B"});
-  std::ofstream(dir + "/b.exr") << "not an exr";
-  EXPECT_TRUE(is_exr_file(dir + "/a.exr"));
-  EXPECT_FALSE(is_exr_file(dir + "/b.exr"));
-  EXPECT_FALSE(is_exr_file(dir + "/missing.exr"));
 }
 
 TEST(PlateHeader, InspectReportsPartsWindowsAndChannels) {

@@ -98,6 +98,40 @@ TEST(PlateReader, HeaderSummaryWithoutDecoding) {
   EXPECT_THAT(summary.channels, ::testing::ElementsAre("B", "G", "R", "Z"));
 }
 
+TEST(PlateReader, ADepthChannelIsReadOverTheDataWindow) {
+  const auto dir = testing::temp_folder("depth");
+  const Imath::Box2i display({0, 0}, {39, 29}), data({5, 4}, {24, 19});
+  testing::write_test_exr(dir + "/p.exr", Imf::Header(display, data), {"R", "G", "B", "Z"});
+  PlateReadOptions options;
+  options.selection.depth = "Z";
+  const Plate plate = read_plate(dir + "/p.exr", options);
+  EXPECT_EQ(plate.data_window, (PixelBox{5, 4, 24, 19}));
+  ASSERT_EQ(plate.depth.size(), 20u * 16u);
+  for (const auto& [x, y] :
+       {std::pair{5, 4}, std::pair{24, 4}, std::pair{13, 11}, std::pair{24, 19}}) {
+    // Z is the fourth channel written: 0.04 + 0.001 x + 0.0001 y (plate_test_support.h).
+    EXPECT_FLOAT_EQ(plate.depth[std::size_t(y - 4) * 20 + std::size_t(x - 5)],
+                    0.04f + 0.001f * x + 0.0001f * y);
+  }
+  EXPECT_FLOAT_EQ(plate.pixel(13, 11)[0], testing::test_value(0, 13, 11));  // R as before
+  EXPECT_TRUE(read_plate(dir + "/p.exr").depth.empty());                    // only when asked
+}
+
+TEST(PlateReader, AMissingDepthChannelIsNamedWithTheChannelsThereAre) {
+  const auto dir = testing::temp_folder("no-depth");
+  testing::write_test_exr(dir + "/p.exr", Imf::Header(8, 8), {"R", "G", "B"});
+  PlateReadOptions options;
+  options.selection.depth = "depth.Z";
+  try {
+    read_plate(dir + "/p.exr", options);
+    FAIL();
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "plate '" + dir +
+                                         "/p.exr': has no depth channel 'depth.Z' "
+                                         "(--plate-depth); it has: B, G, R");
+  }
+}
+
 TEST(PlateReader, ATruncatedFileIsRefused) {
   const auto dir = testing::temp_folder("truncated");
   testing::write_test_exr(dir + "/p.exr", Imf::Header(64, 64), {"R", "G", "B"});

@@ -16,13 +16,13 @@ using ::testing::HasSubstr;
 
 TEST(PlateSequence, BeachballFrameByFrame) {
   RIVULET_REQUIRE_PLATES(plates);
-  const PlateSequence sequence(plates + "/Beachball/singlepart.####.exr", "");
+  const PlateSequence sequence(plates + "/Beachball/singlepart.####.exr", {});
   EXPECT_THAT(sequence.frames(), ::testing::ElementsAre(1, 2, 3, 4, 5, 6, 7, 8));
   EXPECT_FALSE(sequence.single_file());
   for (int frame : {8, 1, 5}) {  // any order
-    PlateSource source = PlateSource::black;
+    PlateSource source = PlateSource::Black;
     const Plate plate = sequence.read(frame, &source);
-    EXPECT_EQ(source, PlateSource::file);
+    EXPECT_EQ(source, PlateSource::File);
     EXPECT_EQ(plate.frame, frame);
     EXPECT_EQ(plate.path, fmt::format("{}/Beachball/singlepart.{:04d}.exr", plates, frame));
     const Plate alone = read_plate(plate.path);
@@ -32,7 +32,7 @@ TEST(PlateSequence, BeachballFrameByFrame) {
   }
   PlateSequenceOptions left;
   left.read.selection.view = "left";
-  const PlateSequence left_eye(plates + "/Beachball/singlepart.%04d.exr", "2-6x2", left);
+  const PlateSequence left_eye(plates + "/Beachball/singlepart.%04d.exr", {2, 4, 6}, left);
   EXPECT_THAT(left_eye.frames(), ::testing::ElementsAre(2, 4, 6));
   EXPECT_EQ(left_eye.read(4).view, "left");
 }
@@ -48,7 +48,7 @@ std::string make_gappy_sequence() {
 }
 
 TEST(PlateSequence, AMissingFrameIsAnErrorNamingIt) {
-  const PlateSequence sequence(make_gappy_sequence(), "1-4");
+  const PlateSequence sequence(make_gappy_sequence(), {1, 2, 3, 4});
   EXPECT_EQ(sequence.read(2).data_window.width(), 6);
   try {
     sequence.read(3);
@@ -61,11 +61,11 @@ TEST(PlateSequence, AMissingFrameIsAnErrorNamingIt) {
 
 TEST(PlateSequence, HoldTakesTheNearestEarlierFrame) {
   PlateSequenceOptions options;
-  options.missing = MissingFrames::hold;
-  const PlateSequence sequence(make_gappy_sequence(), "0-6", options);
-  PlateSource source = PlateSource::file;
+  options.missing = MissingFrames::Hold;
+  const PlateSequence sequence(make_gappy_sequence(), {0, 1, 2, 3, 4, 5, 6}, options);
+  PlateSource source = PlateSource::File;
   const Plate three = sequence.read(3, &source);
-  EXPECT_EQ(source, PlateSource::held);
+  EXPECT_EQ(source, PlateSource::Held);
   EXPECT_EQ(three.frame, 3);
   EXPECT_EQ(three.data_window.width(), 6);             // frame 2
   EXPECT_EQ(sequence.read(6).data_window.width(), 8);  // frame 4
@@ -75,11 +75,11 @@ TEST(PlateSequence, HoldTakesTheNearestEarlierFrame) {
 
 TEST(PlateSequence, BlackKeepsTheWindowsOfTheNearestFrame) {
   PlateSequenceOptions options;
-  options.missing = MissingFrames::black;
-  const PlateSequence sequence(make_gappy_sequence(), "1-4", options);
-  PlateSource source = PlateSource::file;
+  options.missing = MissingFrames::Black;
+  const PlateSequence sequence(make_gappy_sequence(), {1, 2, 3, 4}, options);
+  PlateSource source = PlateSource::File;
   const Plate three = sequence.read(3, &source);
-  EXPECT_EQ(source, PlateSource::black);
+  EXPECT_EQ(source, PlateSource::Black);
   EXPECT_EQ(three.data_window.width(), 6);
   for (std::size_t i = 0; i < three.rgba.size(); ++i) {
     EXPECT_EQ(three.rgba[i], i % 4 == 3 ? 1.0f : 0.0f);
@@ -89,7 +89,7 @@ TEST(PlateSequence, BlackKeepsTheWindowsOfTheNearestFrame) {
 TEST(PlateSequence, NoFramesOnDiskIsAnErrorNamingThePattern) {
   const auto dir = testing::temp_folder("empty");
   try {
-    PlateSequence sequence(dir + "/none.####.exr", "");
+    PlateSequence sequence(dir + "/none.####.exr", {});
     FAIL();
   } catch (const FrameError& e) {
     EXPECT_THAT(e.what(), HasSubstr("none.####.exr"));
@@ -99,16 +99,16 @@ TEST(PlateSequence, NoFramesOnDiskIsAnErrorNamingThePattern) {
 TEST(PlateSequence, ASingleFileIsOneFrame) {
   const auto dir = testing::temp_folder("single");
   testing::write_test_exr(dir + "/one.exr", Imf::Header(3, 3), {"R", "G", "B"});
-  const PlateSequence sequence(dir + "/one.exr", "");
+  const PlateSequence sequence(dir + "/one.exr", {});
   EXPECT_TRUE(sequence.single_file());
   EXPECT_THAT(sequence.frames(), ::testing::ElementsAre(0));
   EXPECT_EQ(sequence.read(0).path, dir + "/one.exr");
 }
 
 TEST(PlateSequence, MissingFramePolicyNames) {
-  EXPECT_EQ(parse_missing_frames("hold"), MissingFrames::hold);
-  EXPECT_EQ(parse_missing_frames("black"), MissingFrames::black);
-  EXPECT_EQ(to_string(MissingFrames::error), "error");
+  EXPECT_EQ(parse_missing_frames("hold"), MissingFrames::Hold);
+  EXPECT_EQ(parse_missing_frames("black"), MissingFrames::Black);
+  EXPECT_EQ(to_string(MissingFrames::Error), "error");
   EXPECT_THROW(
       {
         try {

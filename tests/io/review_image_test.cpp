@@ -52,7 +52,7 @@ TEST(ReviewImage, BurnInDrawsInTheChosenCorner) {
   EXPECT_GT(bright_in(bottom, 0, 70, 140, 140), 20);
   EXPECT_EQ(bright_in(bottom, 140, 0, 280, 70), 0);
   RgbaImage top = constant(280, 140, 0.0f);
-  burn_in(top, {"1001"}, TextCorner::top_left);
+  burn_in(top, {"1001"}, TextCorner::TopLeft);
   EXPECT_GT(bright_in(top, 0, 0, 140, 70), 20);
   EXPECT_EQ(bright_in(top, 0, 70, 280, 140), 0);
 }

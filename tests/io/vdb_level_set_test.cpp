@@ -29,7 +29,7 @@ double base_radius_m(double volume_ul, double theta_deg) {
   return std::cbrt(volume_ul * 1e-9 * 6 / (kPi * t * (3 + t * t)));
 }
 
-LevelSetOptions options_for(field::DropsFace face) {
+LevelSetOptions options_for(sim::DropsSide face) {
   LevelSetOptions o;
   o.voxel_m = kVoxel;
   o.face = face;
@@ -44,12 +44,12 @@ double sdf(const openvdb::FloatGrid& g, double x, double y, double z) {
 }
 
 /// World z at distance zp from the glass face on `face`'s side.
-double world_z(field::DropsFace face, double zp) {
-  return face == field::DropsFace::Near ? zp : -kGlass - zp;
+double world_z(sim::DropsSide face, double zp) {
+  return face == sim::DropsSide::Near ? zp : -kGlass - zp;
 }
 
 /// First height above the centre (steps of voxel/4) where the distance turns >= 0.
-double crossing_height(const openvdb::FloatGrid& g, field::DropsFace face, double x, double y) {
+double crossing_height(const openvdb::FloatGrid& g, sim::DropsSide face, double x, double y) {
   for (int k = 1; k < 200; ++k) {
     const double zp = k * kVoxel / 4;
     if (sdf(g, x, y, world_z(face, zp)) >= 0) return zp;
@@ -59,7 +59,7 @@ double crossing_height(const openvdb::FloatGrid& g, field::DropsFace face, doubl
 
 /// First radius from the centre (steps of voxel/8 along +x) where the distance at height zp turns
 /// >= 0.
-double crossing_radius(const openvdb::FloatGrid& g, field::DropsFace face, double x, double y,
+double crossing_radius(const openvdb::FloatGrid& g, sim::DropsSide face, double x, double y,
                        double zp) {
   for (int k = 0; k < 800; ++k) {
     const double r = k * kVoxel / 8;
@@ -68,10 +68,10 @@ double crossing_radius(const openvdb::FloatGrid& g, field::DropsFace face, doubl
   return -1;
 }
 
-class DropletLevelSet : public ::testing::TestWithParam<field::DropsFace> {};
+class DropletLevelSet : public ::testing::TestWithParam<sim::DropsSide> {};
 
 TEST_P(DropletLevelSet, SingleDropHasTheCapsHeightAndFootprint) {
-  const field::DropsFace face = GetParam();
+  const sim::DropsSide face = GetParam();
   const double x0 = 0.03, y0 = 0.07;
   const std::vector<sim::Droplet> drops = {drop_at(x0, y0, 10.0, 60.0)};
   const field::HeightField hf(drops, nullptr);
@@ -99,7 +99,7 @@ TEST_P(DropletLevelSet, SingleDropHasTheCapsHeightAndFootprint) {
   EXPECT_GT(sdf(g, x0, y0, world_z(face, h + 2 * kVoxel)), 0);
   EXPECT_GT(sdf(g, x0 + 2 * a, y0, world_z(face, zp)), 0);
   // The other face of the glass is dry.
-  const double other = face == field::DropsFace::Near ? -kGlass - zp : zp;
+  const double other = face == sim::DropsSide::Near ? -kGlass - zp : zp;
   EXPECT_GT(sdf(g, x0, y0, other), 0);
   // Near the apex the distance is a distance: about 1 voxel per voxel of height.
   const double d1 = sdf(g, x0, y0, world_z(face, h + kVoxel));
@@ -107,7 +107,7 @@ TEST_P(DropletLevelSet, SingleDropHasTheCapsHeightAndFootprint) {
 }
 
 TEST_P(DropletLevelSet, DropsWhoseRimsAreAFifthOfARadiusApartAreOneShape) {
-  const field::DropsFace face = GetParam();
+  const sim::DropsSide face = GetParam();
   const double a = base_radius_m(10.0, 60.0);
   const double x0 = 0.03, y0 = 0.05, gap = 0.2 * a;
   const std::vector<sim::Droplet> close = {drop_at(x0, y0, 10.0, 60.0),
@@ -132,9 +132,9 @@ TEST_P(DropletLevelSet, DropsWhoseRimsAreAFifthOfARadiusApartAreOneShape) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothFaces, DropletLevelSet,
-                         ::testing::Values(field::DropsFace::Near, field::DropsFace::Far),
+                         ::testing::Values(sim::DropsSide::Near, sim::DropsSide::Far),
                          [](const auto& p) {
-                           return p.param == field::DropsFace::Near ? "Near" : "Far";
+                           return p.param == sim::DropsSide::Near ? "Near" : "Far";
                          });
 
 TEST(DropletLevelSetWork, DependsOnTheDropsNotOnThePane) {
@@ -145,7 +145,7 @@ TEST(DropletLevelSetWork, DependsOnTheDropsNotOnThePane) {
   far_corner.x_m = far_corner.y_m = 9.9;
   const std::vector<sim::Droplet> big = {drops[0], far_corner};
   const field::HeightField small_field(drops, nullptr), big_field(big, nullptr);
-  const auto o = options_for(field::DropsFace::Near);
+  const auto o = options_for(sim::DropsSide::Near);
   const DropletGrids a = build_droplet_grids(small_field, o);
   const DropletGrids b = build_droplet_grids(big_field, o);
   EXPECT_EQ(a.droplets->activeVoxelCount(), b.droplets->activeVoxelCount());
@@ -164,7 +164,7 @@ TEST(DropletLevelSetVelocity, ActiveVoxelsCarryTheirDropsVelocity) {
   drops[0].vx_m_s = 0.01;
   drops[1].vy_m_s = -0.03;
   const field::HeightField hf(drops, nullptr);
-  auto o = options_for(field::DropsFace::Far);
+  auto o = options_for(sim::DropsSide::Far);
   o.velocity = true;
   const DropletGrids grids = build_droplet_grids(hf, o);
   ASSERT_TRUE(grids.velocity);
@@ -185,7 +185,7 @@ TEST(DropletLevelSetVelocity, ActiveVoxelsCarryTheirDropsVelocity) {
 TEST(DropletLevelSetOptions, RefusesAVoxelThatIsNotPositive) {
   const std::vector<sim::Droplet> drops = {drop_at(0.05, 0.05, 10.0, 60.0)};
   const field::HeightField hf(drops, nullptr);
-  auto o = options_for(field::DropsFace::Near);
+  auto o = options_for(sim::DropsSide::Near);
   o.voxel_m = 0;
   EXPECT_THROW(build_droplet_grids(hf, o), ValueError);
 }

@@ -24,7 +24,7 @@ TEST(DropPoints, OnePointPerDropWithItsAttributes) {
   }
   drops.push_back(drops[0]);
   drops.back().volume_m3 = 0;  // evaporated: no point
-  const auto grid = build_drop_points(drops, field::DropsFace::Far, 4e-3);
+  const auto grid = build_drop_points(drops, sim::DropsSide::Far, 4e-3);
   EXPECT_EQ(grid->getName(), "drops");
   ASSERT_EQ(openvdb::points::pointCount(grid->tree()), 3u);
 
@@ -58,7 +58,7 @@ TEST(DropPoints, NearFacePointsSitOnZZero) {
   drops[0].x_m = 0.5;
   drops[0].y_m = 0.25;
   drops[0].volume_m3 = 1e-9;
-  const auto grid = build_drop_points(drops, field::DropsFace::Near, 4e-3);
+  const auto grid = build_drop_points(drops, sim::DropsSide::Near, 4e-3);
   const auto leaf = grid->tree().cbeginLeaf();
   ASSERT_TRUE(leaf);
   openvdb::points::AttributeHandle<openvdb::Vec3f> p(*leaf->attributeSet().getConst("P"));

@@ -45,7 +45,7 @@ Output run_shell(const std::string& cmd) {
 
 class VdbWriterTest : public TempDirTest {
  protected:
-  AovHeader header(field::DropsFace face) const {
+  AovHeader header(sim::DropsSide face) const {
     AovHeader h;
     h.frame = 1002;
     h.fps = 24;
@@ -76,7 +76,7 @@ TEST_F(VdbWriterTest, GridsAndMetadataAsTheEXR) {
   VdbOptions o;
   o.velocity = true;
   o.points = true;
-  write_vdb(path, one_drop(), grid_, header(field::DropsFace::Far), o);
+  write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Far), o);
   // Nothing but the final file is left in the folder.
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
@@ -111,7 +111,7 @@ TEST_F(VdbWriterTest, GridsAndMetadataAsTheEXR) {
 
 TEST_F(VdbWriterTest, VdbPrintShowsTheDropletsLevelSet) {
   const std::string path = (dir / "d.0001.vdb").string();
-  write_vdb(path, one_drop(), grid_, header(field::DropsFace::Near));
+  write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Near));
   const Output out = run_shell("vdb_print -l '" + path + "'");
   ASSERT_EQ(out.status, 0) << out.text;
   EXPECT_NE(out.text.find("droplets"), std::string::npos) << out.text;
@@ -126,8 +126,8 @@ TEST_F(VdbWriterTest, PyopenvdbReadsTheSignedDistanceOnBothFaces) {
     GTEST_SKIP() << "Debian's python3-openvdb is not installed";
   const double t = std::tan(kPi / 6);
   const double a = std::cbrt(10e-9 * 6 / (kPi * t * (3 + t * t))), h = a * t;
-  for (const field::DropsFace face : {field::DropsFace::Near, field::DropsFace::Far}) {
-    const std::string side = drops_side_name(face);
+  for (const sim::DropsSide face : {sim::DropsSide::Near, sim::DropsSide::Far}) {
+    const std::string side = sim::drops_side_name(face);
     const std::string path = (dir / ("d." + side + ".vdb")).string();
     write_vdb(path, one_drop(), grid_, header(face));
     std::ostringstream cmd;
@@ -143,7 +143,7 @@ TEST_F(VdbWriterTest, PyopenvdbReadsTheSignedDistanceOnBothFaces) {
 TEST_F(VdbWriterTest, MissingFolderIsAnIoErrorNamingThePath) {
   const std::string path = (dir / "missing" / "d.0001.vdb").string();
   try {
-    write_vdb(path, one_drop(), grid_, header(field::DropsFace::Far));
+    write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Far));
     FAIL() << "wrote into a missing folder";
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "rivulet/core/error.h"
 
 namespace rivulet::sim {
@@ -16,12 +17,7 @@ SimParams params_of(const std::string& yaml) {
 }
 
 std::string error_of(const std::string& yaml) {
-  try {
-    params_of(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::error_text<ConfigError>([&] { params_of(yaml); });
 }
 
 TEST(SimConfig, IssueExampleInSIUnits) {

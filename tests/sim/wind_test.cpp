@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "error_text.h"
+#include "rivulet/core/error.h"
+
 namespace rivulet::sim {
 namespace {
 
@@ -36,6 +39,19 @@ TEST(Wind, VectorTargetAndFlowMapAdd) {
   flow.values = {0.75f, 0.5f};
   w.flow_scale_m_s = 4;
   EXPECT_NEAR(wind_velocity_m_s(w, flow, 1, 1, 0.5, 0.5, 1).x, 2.0, 1e-6);
+}
+
+TEST(Wind, AFlowMapNeedsTwoChannels) {
+  Map2D grey;
+  grey.width = grey.height = 1;
+  grey.values = {0.5f};
+  EXPECT_EQ(test::error_text<ValueError>([&] { check_flow_map(grey); }),
+            "has 1 channel; a flow map needs 2 (air velocity x, y)");
+  Map2D rg = grey;
+  rg.channels = 2;
+  rg.values = {0.5f, 0.5f};
+  EXPECT_EQ(test::error_text<ValueError>([&] { check_flow_map(rg); }), "no error");
+  EXPECT_EQ(test::error_text<ValueError>([] { check_flow_map(Map2D{}); }), "no error");
 }
 
 TEST(Wind, DragDampingByHand) {

@@ -34,7 +34,7 @@ class ColorSystem {
   static ColorSystem load(const std::optional<std::string>& ocio_path = std::nullopt);
   /// Loads a config file directly (no discovery).
   static ColorSystem load_file(const std::string& path,
-                               ConfigSource source = ConfigSource::command_line);
+                               ConfigSource source = ConfigSource::CommandLine);
 
   const ConfigChoice& config() const;
 

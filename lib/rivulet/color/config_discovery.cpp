@@ -29,11 +29,11 @@ void require_file(const std::string& path, const std::string& what) {
 
 std::string ConfigChoice::describe() const {
   switch (source) {
-    case ConfigSource::command_line:
+    case ConfigSource::CommandLine:
       return "--ocio";
-    case ConfigSource::environment:
+    case ConfigSource::Environment:
       return "$OCIO";
-    case ConfigSource::project:
+    case ConfigSource::Project:
       break;
   }
   return "project config";
@@ -56,16 +56,16 @@ std::vector<std::string> project_config_candidates() {
 ConfigChoice find_config(const std::optional<std::string>& explicit_path) {
   if (explicit_path && !explicit_path->empty()) {
     require_file(*explicit_path, "given with --ocio");
-    return {*explicit_path, ConfigSource::command_line};
+    return {*explicit_path, ConfigSource::CommandLine};
   }
   if (const char* env = std::getenv("OCIO"); env && *env) {
     require_file(env, "named by $OCIO");
-    return {env, ConfigSource::environment};
+    return {env, ConfigSource::Environment};
   }
   std::string searched;
   for (const auto& candidate : project_config_candidates()) {
     std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return {candidate, ConfigSource::project};
+    if (fs::is_regular_file(candidate, ec)) return {candidate, ConfigSource::Project};
     searched += (searched.empty() ? "" : ", ") + candidate;
   }
   throw ColorError(fmt::format(

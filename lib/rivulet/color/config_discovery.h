@@ -12,12 +12,12 @@
 namespace rivulet::color {
 
 /// Where the chosen config came from.
-enum class ConfigSource { command_line, environment, project };
+enum class ConfigSource { CommandLine, Environment, Project };
 
 /// The config to use and why.
 struct ConfigChoice {
   std::string path;
-  ConfigSource source = ConfigSource::project;
+  ConfigSource source = ConfigSource::Project;
   /// "--ocio", "$OCIO" or "project config", for messages.
   std::string describe() const;
 };

@@ -1,9 +1,10 @@
 /// @file primaries.h
 /// @brief Checks a declared set of primaries (an EXR `chromaticities` attribute) against the
 /// colour space a user gave for the image, so a plate tagged AP0 but read as Rec.709 is warned
-/// about (issue 5). The colour space's primaries are measured through the config itself: for a
-/// transform made of a per-channel curve followed by a matrix (every camera and ACES encoding),
-/// nudging one channel moves the result along that channel's primary, whatever the curve.
+/// about (DESIGN.md "Colour"). The colour space's primaries are measured through the config itself:
+/// for a transform made of a per-channel curve followed by a matrix (every camera and ACES
+/// encoding), nudging one channel moves the result along that channel's primary, whatever the
+/// curve.
 #pragma once
 
 #include <array>

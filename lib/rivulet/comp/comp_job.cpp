@@ -8,14 +8,8 @@
 #include <filesystem>
 #include <future>
 #include <memory>
-#include <set>
 
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfFloatAttribute.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <OpenEXR/ImfVecAttribute.h>
 #include <fmt/format.h>
 
 #include "rivulet/color/color_system.h"
@@ -27,28 +21,16 @@
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/core/version.h"
 #include "rivulet/io/aov_reader.h"
+#include "rivulet/io/plate_camera.h"
 #include "rivulet/io/plate_reader.h"
 #include "rivulet/io/plate_sequence.h"
 
 namespace rivulet::comp {
 
 namespace fs = std::filesystem;
-
-std::string describe_frames(const std::vector<int>& frames) {
-  if (frames.empty()) return "none";
-  std::string out;
-  std::size_t i = 0;
-  while (i < frames.size()) {
-    std::size_t j = i;
-    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
-    if (!out.empty()) out += ',';
-    out += j == i ? fmt::format("{}", frames[i]) : fmt::format("{}-{}", frames[i], frames[j]);
-    i = j + 1;
-  }
-  return out;
-}
 
 namespace {
 
@@ -77,82 +59,30 @@ std::vector<int> trail_frames(int frame, const TrailOptions& trails,
 
 // Camera from the job, else from the plate's metadata, else 35 mm on a 36 mm back.
 CameraSpec camera_for(const CompJob& job, const io::Plate& plate) {
+  const io::PlateCamera meta = io::plate_camera(plate);
   CameraSpec cam;
-  auto float_attr = [&](std::initializer_list<const char*> names) -> std::optional<double> {
-    for (const char* n : names) {
-      const io::PlateAttribute* a = plate.find_attribute(n);
-      if (!a || !a->value) continue;
-      if (auto f = dynamic_cast<const Imf::FloatAttribute*>(a->value.get())) {
-        if (f->value() > 0) return f->value();
-      }
-    }
-    return std::nullopt;
-  };
   if (job.focal_mm) {
     cam.focal_mm = *job.focal_mm;
-  } else if (auto f = float_attr({"pinholeFocalLength", "effectiveFocalLength",
-                                  "nominalFocalLength", "lensFocalLength", "focalLength"})) {
-    cam.focal_mm = *f;
+  } else if (meta.focal_mm) {
+    cam.focal_mm = *meta.focal_mm;
   }
   if (job.filmback_mm) {
     cam.filmback_mm = *job.filmback_mm;
-  } else if (const io::PlateAttribute* a = plate.find_attribute("sensorOverallDimensions")) {
-    if (auto v = dynamic_cast<const Imf::V2fAttribute*>(a->value.get())) {
-      if (v->value().x > 0) cam.filmback_mm = v->value().x;
-    }
-  } else if (auto f = float_attr({"filmbackWidth", "sensorWidth"})) {
-    cam.filmback_mm = *f;
+  } else if (meta.filmback_mm) {
+    cam.filmback_mm = *meta.filmback_mm;
   }
   cam.fstop = job.fstop;
-  cam.focus_m = job.focus_m;
-  if (!cam.focus_m) {
-    if (auto f = float_attr({"focus"})) cam.focus_m = *f;
-  }
+  cam.focus_m = job.focus_m ? job.focus_m : meta.focus_m;
   return cam;
 }
 
-// A plate channel holding depth in metres, over the plate's data window.
-struct DepthPlane {
-  io::PixelBox window;
-  std::vector<float> z;
-  double fallback_m = 10;
-  double at(int x, int y) const {
-    if (x < window.min_x || y < window.min_y || x > window.max_x || y > window.max_y) {
-      return fallback_m;
-    }
-    const float v =
-        z[static_cast<std::size_t>(y - window.min_y) * window.width() + (x - window.min_x)];
-    return std::isfinite(v) && v > 0 ? v : fallback_m;
-  }
-};
-
-DepthPlane read_depth(const std::string& path, const std::string& channel, double fallback_m) {
-  DepthPlane d;
-  d.fallback_m = fallback_m;
-  try {
-    Imf::InputFile in(path.c_str());
-    if (!in.header().channels().findChannel(channel)) {
-      std::string names;
-      for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {
-        names += (names.empty() ? "" : ", ") + std::string(it.name());
-      }
-      throw IoError(fmt::format("plate '{}' has no depth channel '{}' (--plate-depth); it has: {}",
-                                path, channel, names));
-    }
-    const Imath::Box2i dw = in.header().dataWindow();
-    d.window = {dw.min.x, dw.min.y, dw.max.x, dw.max.y};
-    d.z.assign(static_cast<std::size_t>(d.window.width() * d.window.height()), 0.0f);
-    Imf::FrameBuffer fb;
-    fb.insert(channel, Imf::Slice::Make(Imf::FLOAT, d.z.data(), dw, sizeof(float),
-                                        sizeof(float) * d.window.width()));
-    in.setFrameBuffer(fb);
-    in.readPixels(dw.min.y, dw.max.y);
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw IoError(fmt::format("reading depth '{}' of plate '{}': {}", channel, path, e.what()));
-  }
-  return d;
+// The plate's depth channel (metres, over its data window): the value at a pixel, or
+// `fallback_m` outside the window and where it is not a positive finite number.
+double depth_at(const io::Plate& plate, int x, int y, double fallback_m) {
+  const io::PixelBox& w = plate.data_window;
+  if (x < w.min_x || y < w.min_y || x > w.max_x || y > w.max_y) return fallback_m;
+  const float v = plate.depth[static_cast<std::size_t>(y - w.min_y) * w.width() + (x - w.min_x)];
+  return std::isfinite(v) && v > 0 ? v : fallback_m;
 }
 
 void premultiply(io::Plate& plate) {
@@ -162,10 +92,27 @@ void premultiply(io::Plate& plate) {
   plate.premultiplied = true;
 }
 
-std::string canonical_path(const std::string& p) {
-  std::error_code ec;
-  const fs::path abs = fs::weakly_canonical(fs::absolute(p), ec);
-  return ec ? p : abs.string();
+// The one output check (core/output_check.h): every file the job reads, --out for every frame.
+void check_comp_outputs(const CompJob& job, const CompPlan& plan) {
+  const auto plate = core::FramePattern::parse(job.plate);
+  std::vector<int> aov_frames;
+  for (int f : plan.frames) {
+    for (int h : trail_frames(f, job.trails, plan.aov_frames)) aov_frames.push_back(h);
+  }
+  core::RunFiles files;
+  if (plate.has_token()) {
+    files.input("--plate", plate, plan.frames);
+  } else {
+    files.input("--plate", job.plate);
+  }
+  files.input("--aov", core::FramePattern::parse(job.aov), aov_frames);
+  if (job.mode == CompMode::Raytrace) {
+    files.input("--vdb", core::FramePattern::parse(job.vdb), plan.frames);
+  }
+  files.input("--corner-pin", job.corner_pin).input("--env", job.env);
+  if (job.ocio) files.input("--ocio", *job.ocio);
+  files.output("--out", core::FramePattern::parse(job.out), plan.frames);
+  files.check({job.no_clobber});
 }
 
 }  // namespace
@@ -175,10 +122,10 @@ CompPlan plan_comp_job(const CompJob& job) {
   if (job.plate_colorspace.empty()) throw UsageError("--plate-colorspace is required");
   if (job.aov.empty()) throw UsageError("--aov is required");
   if (job.out.empty()) throw UsageError("--out is required");
-  if (job.mode == CompMode::raytrace && job.vdb.empty()) {
+  if (job.mode == CompMode::Raytrace && job.vdb.empty()) {
     throw UsageError("--mode raytrace needs --vdb (the droplets level sets of the sim)");
   }
-  if (!job.corner_pin.empty() && job.fit != FitMode::none) {
+  if (!job.corner_pin.empty() && job.fit != FitMode::None) {
     throw UsageError("--corner-pin and --fit both place the pane: give one of them");
   }
   if (!job.out_color.display.empty() && job.out_color.view.empty()) {
@@ -189,7 +136,6 @@ CompPlan plan_comp_job(const CompJob& job) {
   }
   const auto plate = core::FramePattern::parse(job.plate);
   const auto aov = core::FramePattern::parse(job.aov);
-  const auto out = core::FramePattern::parse(job.out);
   CompPlan plan;
   plan.aov_frames = aov.frames_on_disk();
   if (plate.has_token()) plan.plate_frames = plate.frames_on_disk();
@@ -197,15 +143,12 @@ CompPlan plan_comp_job(const CompJob& job) {
   if (plan.frames.empty()) {
     throw FrameError(fmt::format("no AOV frames found for '{}'", job.aov));
   }
-  if (!out.has_token() && plan.frames.size() > 1) {
-    throw UsageError(fmt::format("--out '{}' has no frame token (####) but {} frames are asked for",
-                                 job.out, plan.frames.size()));
-  }
+  core::output_pattern("--out", job.out, plan.frames.size());
   if (!plate.has_token() && !fs::exists(job.plate)) {
     throw IoError(fmt::format("plate '{}' does not exist", job.plate));
   }
   const bool plate_gaps_ok =
-      io::parse_missing_frames(job.missing_frames) != io::MissingFrames::error;
+      io::parse_missing_frames(job.missing_frames) != io::MissingFrames::Error;
   std::vector<int> bad_plate, bad_aov;
   for (int f : plan.frames) {
     if (plate.has_token() && !plate_gaps_ok && !has(plan.plate_frames, f)) bad_plate.push_back(f);
@@ -215,17 +158,18 @@ CompPlan plan_comp_job(const CompJob& job) {
     const std::string asked = job.frames.empty() ? "the AOV frames" : "--frames " + job.frames;
     if (!bad_aov.empty() && bad_plate.empty() && !plan.aov_frames.empty() &&
         bad_aov.front() > plan.aov_frames.front() && bad_aov.back() < plan.aov_frames.back()) {
-      throw FrameError(fmt::format(
-          "AOV frame {} is missing: '{}' does not exist (the AOVs '{}' "
-          "have frames {})",
-          bad_aov.front(), aov.expand(bad_aov.front()), job.aov, describe_frames(plan.aov_frames)));
+      throw FrameError(
+          fmt::format("AOV frame {} is missing: '{}' does not exist (the AOVs '{}' "
+                      "have frames {})",
+                      bad_aov.front(), aov.expand(bad_aov.front()), job.aov,
+                      core::describe_frames(plan.aov_frames)));
     }
     throw FrameError(fmt::format(
         "frame ranges do not match: the plate '{}' has frames {} and the AOVs '{}' have frames "
         "{}, but {} asks for {} (missing from the plate: {}; from the AOVs: {})",
-        job.plate, plate.has_token() ? describe_frames(plan.plate_frames) : "(a still)", job.aov,
-        describe_frames(plan.aov_frames), asked, describe_frames(plan.frames),
-        describe_frames(bad_plate), describe_frames(bad_aov)));
+        job.plate, plate.has_token() ? core::describe_frames(plan.plate_frames) : "(a still)",
+        job.aov, core::describe_frames(plan.aov_frames), asked, core::describe_frames(plan.frames),
+        core::describe_frames(bad_plate), core::describe_frames(bad_aov)));
   }
   if (!job.corner_pin.empty()) {
     plan.corner_pin = std::make_shared<const CornerPinTrack>(CornerPinTrack::read(job.corner_pin));
@@ -237,32 +181,17 @@ CompPlan plan_comp_job(const CompJob& job) {
         throw FrameError(
             fmt::format("AOV frame {} (for the trails of frame {}) is missing: '{}' "
                         "does not exist (the AOVs have frames {})",
-                        h, f, aov.expand(h), describe_frames(plan.aov_frames)));
+                        h, f, aov.expand(h), core::describe_frames(plan.aov_frames)));
       }
     }
-    if (job.mode == CompMode::raytrace) {
+    if (job.mode == CompMode::Raytrace) {
       const std::string v = core::FramePattern::parse(job.vdb).expand(f);
       if (!fs::exists(v)) {
         throw FrameError(fmt::format("VDB frame {} is missing: '{}' does not exist", f, v));
       }
     }
   }
-  // Outputs: writable, never an input, and --no-clobber.
-  std::set<std::string> inputs;
-  for (int f : plan.frames) {
-    inputs.insert(canonical_path(plate.expand(f)));
-    inputs.insert(canonical_path(aov.expand(f)));
-  }
-  for (int f : plan.frames) {
-    const std::string o = out.expand(f);
-    if (inputs.count(canonical_path(o))) {
-      throw UsageError(fmt::format("--out '{}' would overwrite the input '{}'", job.out, o));
-    }
-    if (job.no_clobber && fs::exists(o)) {
-      throw IoError(fmt::format("output '{}' exists and --no-clobber is given", o));
-    }
-  }
-  core::check_writable(out.expand(plan.frames.front()));  // makes the output folder
+  check_comp_outputs(job, plan);
   return plan;
 }
 
@@ -274,11 +203,11 @@ std::vector<CompFrameReport> run_comp_job(
   // A pending read is waited for by its future's destructor on every way out.
   std::future<openvdb::FloatGrid::Ptr> next_droplets;
   const auto vdb_pat =
-      job.mode == CompMode::raytrace ? core::FramePattern::parse(job.vdb) : core::FramePattern{};
+      job.mode == CompMode::Raytrace ? core::FramePattern::parse(job.vdb) : core::FramePattern{};
   auto read_droplets_async = [&vdb_pat](int frame) {
     return std::async(std::launch::async, read_droplets_grid, vdb_pat.expand(frame));
   };
-  if (job.mode == CompMode::raytrace) next_droplets = read_droplets_async(plan.frames.front());
+  if (job.mode == CompMode::Raytrace) next_droplets = read_droplets_async(plan.frames.front());
   const color::ColorSystem colors = color::ColorSystem::load(job.ocio);
   colors.require_colorspace(job.plate_colorspace);
   const std::string working = colors.scene_linear();
@@ -301,7 +230,8 @@ std::vector<CompFrameReport> run_comp_job(
   plate_options.read.selection.layer = job.plate_layer;
   plate_options.read.selection.view = job.plate_view;
   plate_options.missing = io::parse_missing_frames(job.missing_frames);
-  const io::PlateSequence plates(job.plate, describe_frames(plan.frames), plate_options);
+  plate_options.read.selection.depth = job.plate_depth;
+  const io::PlateSequence plates(job.plate, plan.frames, plate_options);
   const auto aov_pat = core::FramePattern::parse(job.aov);
   const auto out_pat = core::FramePattern::parse(job.out);
   const std::vector<field::AovChannel> shade_channels = {
@@ -316,7 +246,6 @@ std::vector<CompFrameReport> run_comp_job(
     with_context(fmt::format("frame {}", frame), [&] {
       auto clock = std::chrono::steady_clock::now();
       std::future<openvdb::FloatGrid::Ptr> droplets = std::move(next_droplets);
-      const std::string plate_path = plates.path_of(frame);
       io::Plate plate = plates.read(frame);
       const bool premultiplied = plate.has_alpha && plate.premultiplied;
       convert_premultiplied(plate, premultiplied, colors, job.plate_colorspace,
@@ -335,10 +264,10 @@ std::vector<CompFrameReport> run_comp_job(
       }
       const io::AovHeader header = aovs.back().header;
       const std::string aov_path = aov_pat.expand(frame);
-      if (job.drops_side && parse_drops_side(*job.drops_side) != header.drops_side) {
+      if (job.drops_side && sim::parse_drops_side(*job.drops_side) != header.drops_side) {
         throw ValueError(fmt::format("--drops-side {} differs from '{}' (rivulet/dropsSide = {})",
                                      *job.drops_side, aov_path,
-                                     io::drops_side_name(header.drops_side)));
+                                     sim::drops_side_name(header.drops_side)));
       }
       if (job.glass_thickness_mm &&
           std::abs(*job.glass_thickness_mm * 1e-3 - header.glass_thickness_m) > 1e-9) {
@@ -368,24 +297,22 @@ std::vector<CompFrameReport> run_comp_job(
         pin = plan.corner_pin->homography(frame, frame_w, frame_h, disp.height());
       }
       const PaneGeometry geometry(frame_w, frame_h, glass, camera_for(job, plate),
-                                  pin ? FitMode::stretch : job.fit);
+                                  pin ? FitMode::Stretch : job.fit);
 
       OpticsSettings optics = job.optics;
       optics.plate_distance_m = job.plate_distance_m;
-      DepthPlane depth;
       if (!job.plate_depth.empty()) {
-        depth = read_depth(plate_path, job.plate_depth, job.plate_distance_m);
-        optics.depth = [&depth, &disp](double px, double py) {
-          return depth.at(static_cast<int>(std::floor(px)) + disp.min_x,
-                          static_cast<int>(std::floor(py)) + disp.min_y);
+        optics.depth = [&plate, &disp, fallback_m = job.plate_distance_m](double px, double py) {
+          return depth_at(plate, static_cast<int>(std::floor(px)) + disp.min_x,
+                          static_cast<int>(std::floor(py)) + disp.min_y, fallback_m);
         };
       }
       const OpticsContext context{geometry, water, optics};
       std::unique_ptr<DropOptics> drop_optics;
       std::shared_ptr<DropletMesh> mesh;
-      if (job.mode == CompMode::raytrace) {
+      if (job.mode == CompMode::Raytrace) {
         const auto grid = droplets.get();
-        const double face = header.drops_side == field::DropsFace::Far ? -glass.thickness_m : 0.0;
+        const double face = header.drops_side == sim::DropsSide::Far ? -glass.thickness_m : 0.0;
         mesh = std::make_shared<DropletMesh>(*grid, face);
         report.triangles = mesh->triangle_count();
         if (index + 1 < plan.frames.size()) {

@@ -31,9 +31,9 @@ struct CompJob {
   std::optional<std::string> ocio;
   ColorTarget out_color;  ///< empty colorspace and display: the working space
   std::string frames;     ///< oiiotool frame list; empty: the AOVs' frames on disk
-  CompMode mode = CompMode::refract;
+  CompMode mode = CompMode::Refract;
   std::optional<double> focal_mm, filmback_mm, fstop, focus_m;
-  FitMode fit = FitMode::none;
+  FitMode fit = FitMode::None;
   std::string corner_pin;  ///< file of four corners per frame (corner_pin.h); empty: none
   std::optional<std::string> drops_side;     ///< must match the AOV header when given
   std::optional<double> glass_thickness_mm;  ///< must match the AOV header when given
@@ -78,8 +78,5 @@ CompPlan plan_comp_job(const CompJob& job);
 /// Renders every frame of the job; `on_frame` is called after each frame is written.
 std::vector<CompFrameReport> run_comp_job(
     const CompJob& job, const std::function<void(const CompFrameReport&)>& on_frame = {});
-
-/// "1-8", "1-4,6-8", "none": a sorted frame list, compressed for messages.
-std::string describe_frames(const std::vector<int>& frames);
 
 }  // namespace rivulet::comp

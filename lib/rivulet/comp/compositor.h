@@ -6,7 +6,7 @@
 /// trails-only premultiplied RGBA, and the STMap of the refraction in Nuke's convention).
 ///
 /// The plate comes in premultiplied (as OpenEXR stores it) and in the working space; colour
-/// conversion and un/re-premultiplication around it are the caller's (comp_pipeline.h).
+/// conversion and un/re-premultiplication around it are the caller's (comp_job.h).
 #pragma once
 
 #include <array>

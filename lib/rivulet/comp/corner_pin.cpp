@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "rivulet/comp/comp_job.h"
 #include "rivulet/core/error.h"
+#include "rivulet/core/frames.h"
 
 namespace rivulet::comp {
 
@@ -102,7 +102,7 @@ const std::array<Vec2, 4>& CornerPinTrack::corners(int frame) const {
     for (const auto& [f, c] : corners_) frames.push_back(f);
     throw FrameError(
         fmt::format("corner pin file '{}' has no corners for frame {} (it has frames {})", path_,
-                    frame, describe_frames(frames)));
+                    frame, core::describe_frames(frames)));
   }
   return it->second;
 }

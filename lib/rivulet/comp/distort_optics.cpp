@@ -38,7 +38,7 @@ DropSample DistortOptics::trace(double px, double py) const {
   // focus the ray lands on the other side: the image is inverted. Image y runs down.
   out.sample_px += Vec2(hx * k + f.x * noise_px, -hy * k + f.y * noise_px);
   const Vec3 n(w.nx, w.ny, w.nz);
-  const Vec3 view(0, 0, context_.geometry.glass().side == field::DropsFace::Far ? -1.0 : 1.0);
+  const Vec3 view(0, 0, context_.geometry.glass().side == sim::DropsSide::Far ? -1.0 : 1.0);
   const double r = fresnel_reflectance(view, n, kIorWater, kIorAir);
   out.reflectance = static_cast<float>(r);
   out.reflected = reflect(context_.geometry.ray_direction(px, py), n.normalized());

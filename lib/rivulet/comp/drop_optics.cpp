@@ -13,9 +13,9 @@
 namespace rivulet::comp {
 
 CompMode parse_comp_mode(const std::string& text) {
-  if (text == "distort") return CompMode::distort;
-  if (text == "refract") return CompMode::refract;
-  if (text == "raytrace") return CompMode::raytrace;
+  if (text == "distort") return CompMode::Distort;
+  if (text == "refract") return CompMode::Refract;
+  if (text == "raytrace") return CompMode::Raytrace;
   throw ValueError(fmt::format("--mode '{}' is not one of: distort, refract, raytrace", text));
 }
 
@@ -46,14 +46,14 @@ Vec3 leave_towards_camera(const Vec3& reflected_in_water) {
 
 std::unique_ptr<DropOptics> make_drop_optics(CompMode mode, const OpticsContext& context) {
   switch (mode) {
-    case CompMode::distort:
+    case CompMode::Distort:
       return std::make_unique<DistortOptics>(context);
-    case CompMode::refract:
+    case CompMode::Refract:
       return std::make_unique<RefractOptics>(context);
-    case CompMode::raytrace:
+    case CompMode::Raytrace:
       break;
   }
-  throw ValueError("--mode raytrace needs the VDB level set (make_raytrace_optics)");
+  throw ValueError("--mode raytrace needs the droplets level set of the sim (--vdb)");
 }
 
 }  // namespace rivulet::comp

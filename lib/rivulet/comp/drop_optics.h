@@ -17,7 +17,7 @@
 
 namespace rivulet::comp {
 
-enum class CompMode { distort, refract, raytrace };
+enum class CompMode { Distort, Refract, Raytrace };
 /// "distort", "refract", "raytrace"; ValueError otherwise.
 CompMode parse_comp_mode(const std::string& text);
 
@@ -84,8 +84,8 @@ float specular_highlight(const Vec3& reflected, const Vec3& light, double shinin
 /// final direction); itself when the faces reflect it totally.
 Vec3 leave_towards_camera(const Vec3& reflected_in_water);
 
-/// The analytic modes (distort, refract). Raytrace is made by make_raytrace_optics
-/// (raytrace_optics.h) because it needs the VDB level set.
+/// The analytic modes (distort, refract). Raytrace is a RaytraceOptics (raytrace_optics.h) built
+/// on the DropletMesh of the sim's VDB level set.
 std::unique_ptr<DropOptics> make_drop_optics(CompMode mode, const OpticsContext& context);
 
 }  // namespace rivulet::comp

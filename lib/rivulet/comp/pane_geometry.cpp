@@ -9,16 +9,10 @@
 
 namespace rivulet::comp {
 
-field::DropsFace parse_drops_side(const std::string& text) {
-  if (text == "far") return field::DropsFace::Far;
-  if (text == "near") return field::DropsFace::Near;
-  throw ValueError(fmt::format("drops side '{}' is not one of: far, near", text));
-}
-
 FitMode parse_fit_mode(const std::string& text) {
-  if (text == "width") return FitMode::width;
-  if (text == "height") return FitMode::height;
-  if (text == "stretch") return FitMode::stretch;
+  if (text == "width") return FitMode::Width;
+  if (text == "height") return FitMode::Height;
+  if (text == "stretch") return FitMode::Stretch;
   throw ValueError(fmt::format("--fit '{}' is not one of: width, height, stretch", text));
 }
 
@@ -39,22 +33,22 @@ PaneGeometry::PaneGeometry(int width, int height, const GlassSpec& glass, const 
   const double pane_aspect = pw / ph;
   const double frame_aspect = static_cast<double>(width) / height;
   const double mismatch = std::abs(pane_aspect / frame_aspect - 1.0);
-  if (fit == FitMode::none && mismatch > 0.01) {
+  if (fit == FitMode::None && mismatch > 0.01) {
     throw ValueError(fmt::format(
         "pane {}x{} m (aspect {:.4f}) does not match the frame {}x{} (aspect {:.4f}, {:.1f} % "
         "apart, at most 1 % allowed); give --fit width|height|stretch or --corner-pin",
         pw, ph, pane_aspect, width, height, frame_aspect, mismatch * 100));
   }
   switch (fit) {
-    case FitMode::none:
-    case FitMode::stretch:
+    case FitMode::None:
+    case FitMode::Stretch:
       sx_m_ = pw / width;
       sy_m_ = ph / height;
       break;
-    case FitMode::width:
+    case FitMode::Width:
       sx_m_ = sy_m_ = pw / width;
       break;
-    case FitMode::height:
+    case FitMode::Height:
       sx_m_ = sy_m_ = ph / height;
       break;
   }

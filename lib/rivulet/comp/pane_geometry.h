@@ -20,10 +20,8 @@ using Vec2 = Imath::V2d;
 
 /// How a pane whose aspect differs from the frame's is fitted: `none` allows at most 1 %
 /// difference (then the pane is stretched onto the frame).
-enum class FitMode { none, width, height, stretch };
+enum class FitMode { None, Width, Height, Stretch };
 
-/// "far"/"near" (as in the AOV header attribute rivulet/dropsSide); ValueError otherwise.
-field::DropsFace parse_drops_side(const std::string& text);
 /// "width"/"height"/"stretch"; ValueError otherwise.
 FitMode parse_fit_mode(const std::string& text);
 
@@ -37,7 +35,7 @@ struct CameraSpec {
 struct GlassSpec {
   double pane_width_m = 0, pane_height_m = 0;
   double thickness_m = 0.005;
-  field::DropsFace side = field::DropsFace::Far;
+  sim::DropsSide side = sim::DropsSide::Far;
 };
 
 class PaneGeometry {
@@ -45,7 +43,7 @@ class PaneGeometry {
   /// Places the pane for a frame of `width`x`height` pixels. Throws ValueError when the aspects
   /// differ by more than 1 % and fit is `none`, or for non-positive sizes.
   PaneGeometry(int width, int height, const GlassSpec& glass, const CameraSpec& camera,
-               FitMode fit = FitMode::none);
+               FitMode fit = FitMode::None);
 
   int width() const { return width_; }
   int height() const { return height_; }

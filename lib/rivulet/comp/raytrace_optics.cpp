@@ -58,8 +58,8 @@ bool RaytraceOptics::may_meet_water(const Vec3& from, const Vec3& dir) const {
 }
 
 DropSample RaytraceOptics::trace(double px, double py) const {
-  return context_.geometry.glass().side == field::DropsFace::Far ? trace_far(px, py)
-                                                                 : trace_near(px, py);
+  return context_.geometry.glass().side == sim::DropsSide::Far ? trace_far(px, py)
+                                                               : trace_near(px, py);
 }
 
 // Far side: camera -> glass (z = 0 .. -t) -> water/air below z = -t -> scene. A ray turning

@@ -18,8 +18,8 @@ RefractOptics::RefractOptics(const OpticsContext& context)
     : context_(context), light_(context.settings.light_dir.normalized()) {}
 
 DropSample RefractOptics::trace(double px, double py) const {
-  return context_.geometry.glass().side == field::DropsFace::Far ? trace_far(px, py)
-                                                                 : trace_near(px, py);
+  return context_.geometry.glass().side == sim::DropsSide::Far ? trace_far(px, py)
+                                                               : trace_near(px, py);
 }
 
 DropSample RefractOptics::trace_far(double px, double py) const {

@@ -103,6 +103,20 @@ std::vector<int> parse_frame_list(const std::string& text) {
   return frames;
 }
 
+std::string describe_frames(const std::vector<int>& frames) {
+  if (frames.empty()) return "none";
+  std::string out;
+  std::size_t i = 0;
+  while (i < frames.size()) {
+    std::size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    if (!out.empty()) out += ',';
+    out += j == i ? fmt::format("{}", frames[i]) : fmt::format("{}-{}", frames[i], frames[j]);
+    i = j + 1;
+  }
+  return out;
+}
+
 FramePattern FramePattern::parse(const std::string& text) {
   FramePattern pattern;
   pattern.text_ = text;

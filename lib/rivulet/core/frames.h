@@ -23,6 +23,9 @@ namespace rivulet::core {
 /// the text and the item at fault.
 std::vector<int> parse_frame_list(const std::string& text);
 
+/// A sorted frame list compressed for messages: {1,2,3,4,6,7,8} -> "1-4,6-8"; {} -> "none".
+std::string describe_frames(const std::vector<int>& frames);
+
 /// A file name with at most one frame token; a name without one stands for a single file.
 class FramePattern {
  public:

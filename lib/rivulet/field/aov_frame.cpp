@@ -38,7 +38,7 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
   frame.width = width;
   frame.height = raster.height;
   for (auto& p : frame.planes) p.resize(static_cast<std::size_t>(width) * raster.height);
-  const double side = options.face == DropsFace::Near ? 1.0 : -1.0;
+  const double side = options.face == sim::DropsSide::Near ? 1.0 : -1.0;
   const double edge_m =
       options.mask_edge_px * std::sqrt(raster.pixel_width_m() * raster.pixel_height_m());
   const double inv_edge = edge_m > 0 ? 1.0 / edge_m : HUGE_VAL;

@@ -14,11 +14,9 @@
 
 #include "rivulet/field/height_field.h"
 #include "rivulet/field/raster_spec.h"
+#include "rivulet/sim/drops_side.h"
 
 namespace rivulet::field {
-
-/// Which glass face carries the water (DESIGN.md "Units and coordinates", `pane.drops_side`).
-enum class DropsFace { Far, Near };
 
 /// The AOV channels, in file order.
 enum class AovChannel {
@@ -54,7 +52,7 @@ struct AovFrame {
 };
 
 struct AovOptions {
-  DropsFace face = DropsFace::Far;
+  sim::DropsSide face = sim::DropsSide::Far;
   double fps = 24;                     ///< frames per second (forward vectors)
   double mask_edge_px = 1.5;           ///< mask ramps 0 -> 1 over this distance inside a rim
   double wetness_reference_m = 10e-6;  ///< film thickness that reads as wetness 1

@@ -15,11 +15,11 @@ struct AovHeader {
   double fps = 24;           ///< framesPerSecond (standard attribute, a Rational)
   double pane_width_m = 0;   ///< rivulet/paneSize.x
   double pane_height_m = 0;  ///< rivulet/paneSize.y
-  field::DropsFace drops_side = field::DropsFace::Far;  ///< rivulet/dropsSide: "far" | "near"
-  double glass_thickness_m = 0;                         ///< rivulet/glassThickness
-  std::string version;                                  ///< rivulet/version
-  std::string config_hash;                              ///< rivulet/configHash
-  std::string command_line;                             ///< rivulet/commandLine
+  sim::DropsSide drops_side = sim::DropsSide::Far;  ///< rivulet/dropsSide: "far" | "near"
+  double glass_thickness_m = 0;                     ///< rivulet/glassThickness
+  std::string version;                              ///< rivulet/version
+  std::string config_hash;                          ///< rivulet/configHash
+  std::string command_line;                         ///< rivulet/commandLine
 };
 
 inline constexpr const char* kAttrFrame = "rivulet/frame";
@@ -29,10 +29,5 @@ inline constexpr const char* kAttrGlassThickness = "rivulet/glassThickness";
 inline constexpr const char* kAttrVersion = "rivulet/version";
 inline constexpr const char* kAttrConfigHash = "rivulet/configHash";
 inline constexpr const char* kAttrCommandLine = "rivulet/commandLine";
-
-/// "far" or "near".
-inline const char* drops_side_name(field::DropsFace face) {
-  return face == field::DropsFace::Near ? "near" : "far";
-}
 
 }  // namespace rivulet::io

@@ -47,13 +47,10 @@ AovHeader parse_header(const Imf::Header& h, const std::string& path) {
                               kAttrPaneSize, out.pane_width_m, out.pane_height_m));
   const std::string side =
       attribute<Imf::StringAttribute>(h, kAttrDropsSide, path, true, "string far|near")->value();
-  if (side == "far") {
-    out.drops_side = field::DropsFace::Far;
-  } else if (side == "near") {
-    out.drops_side = field::DropsFace::Near;
-  } else {
-    throw IoError(
-        fmt::format("AOV '{}': {} is '{}', expected far or near", path, kAttrDropsSide, side));
+  try {
+    out.drops_side = sim::parse_drops_side(side);
+  } catch (const ValueError& e) {
+    throw IoError(fmt::format("AOV '{}': {}: {}", path, kAttrDropsSide, e.message()));
   }
   out.glass_thickness_m =
       attribute<Imf::FloatAttribute>(h, kAttrGlassThickness, path, true, "float metres")->value();

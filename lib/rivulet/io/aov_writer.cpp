@@ -109,7 +109,7 @@ void write_aov_exr(const std::string& path, const field::AovFrame& frame, const 
     h.insert(kAttrPaneSize,
              Imf::V2fAttribute(Imath::V2f(static_cast<float>(header.pane_width_m),
                                           static_cast<float>(header.pane_height_m))));
-    h.insert(kAttrDropsSide, Imf::StringAttribute(drops_side_name(header.drops_side)));
+    h.insert(kAttrDropsSide, Imf::StringAttribute(sim::drops_side_name(header.drops_side)));
     h.insert(kAttrGlassThickness,
              Imf::FloatAttribute(static_cast<float>(header.glass_thickness_m)));
     h.insert(kAttrVersion, Imf::StringAttribute(header.version));

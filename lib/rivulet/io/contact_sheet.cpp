@@ -1,4 +1,4 @@
-// Contact sheets of review frames: OIIO-resized thumbnails pasted into a grid (issue 5).
+// Contact sheets of review frames: OIIO-resized thumbnails pasted into a grid.
 #include "rivulet/io/contact_sheet.h"
 
 #include <algorithm>
@@ -12,7 +12,7 @@ ContactSheet::ContactSheet(int columns, int thumb_width)
 
 void ContactSheet::add(const RgbaImage& frame, const std::string& label) {
   RgbaImage thumb = resized(frame, thumb_width_);
-  if (!label.empty() && !burn_in_font().empty()) burn_in(thumb, {label}, TextCorner::top_left);
+  if (!label.empty() && !burn_in_font().empty()) burn_in(thumb, {label}, TextCorner::TopLeft);
   thumbs_.push_back(std::move(thumb));
 }
 

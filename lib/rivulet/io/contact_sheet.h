@@ -1,6 +1,6 @@
 /// @file contact_sheet.h
-/// @brief A contact sheet of review frames (issue 5 `--contact-sheet`): thumbnails in a grid, in
-/// frame order, each labelled with its frame number when a font is present.
+/// @brief A contact sheet of review frames (`rivulet review --contact-sheet`): thumbnails in a
+/// grid, in frame order, each labelled with its frame number when a font is present.
 #pragma once
 
 #include <string>

@@ -2,71 +2,19 @@
 // pixel buffers are allocated, and the Core validates every attribute size against the file).
 #include "rivulet/io/exr_info.h"
 
-#include <openexr.h>
-
 #include <array>
 #include <cstdint>
-#include <memory>
 
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_core.h"
 
 namespace rivulet::io {
 
 namespace {
 
 using nlohmann::json;
-
-/// Length of the valid UTF-8 sequence starting at s[i] (0 if invalid).
-std::size_t utf8_length(const std::string& s, std::size_t i) {
-  const auto c = static_cast<unsigned char>(s[i]);
-  const std::size_t n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
-  }
-  return n;
-}
-
-/// Header strings as printable UTF-8: control bytes and invalid sequences become "\xNN" (damaged
-/// files hold anything, and JSON needs valid UTF-8).
-std::string printable(const std::string& raw) {
-  std::string out;
-  for (std::size_t i = 0; i < raw.size();) {
-    const auto c = static_cast<unsigned char>(raw[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += raw[i++];
-      continue;
-    }
-    const std::size_t n = c >= 0x80 ? utf8_length(raw, i) : 0;
-    if (n > 0) {
-      out.append(raw, i, n);
-      i += n;
-    } else {
-      out += fmt::format("\\x{:02x}", c);
-      ++i;
-    }
-  }
-  return out;
-}
-
-thread_local std::string g_last_exr_error;
-
-void remember_error(exr_const_context_t /*ctxt*/, exr_result_t code, const char* msg) {
-  g_last_exr_error = printable(msg ? msg : exr_get_default_error_message(code));
-}
-
-struct ContextCloser {
-  void operator()(exr_context_t ctxt) const { exr_finish(&ctxt); }
-};
-using ContextPtr = std::unique_ptr<std::remove_pointer_t<exr_context_t>, ContextCloser>;
-
-std::string exr_failure(exr_result_t rc) {
-  std::string why =
-      g_last_exr_error.empty() ? std::string(exr_get_default_error_message(rc)) : g_last_exr_error;
-  return why;
-}
 
 json box2i_json(const exr_attr_box2i_t& b) {
   const std::int64_t width = std::int64_t{b.max.x} - b.min.x + 1;
@@ -243,7 +191,7 @@ json part_json(exr_const_context_t ctxt, int part, const std::string& path) {
   auto check = [&](exr_result_t rc, const char* what) {
     if (rc != EXR_ERR_SUCCESS) {
       throw IoError(fmt::format("'{}' is a damaged OpenEXR file: part {} {}: {}", path, part, what,
-                                exr_failure(rc)));
+                                ExrCoreFile::error(rc)));
     }
   };
   json p;
@@ -290,26 +238,22 @@ std::string exr_compression_name(int compression) {
 }
 
 nlohmann::json exr_file_info(const std::string& path) {
-  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = &remember_error;
-  g_last_exr_error.clear();
-  exr_context_t raw = nullptr;
-  const exr_result_t rc = exr_start_read(&raw, path.c_str(), &init);
-  // On failure the Core has already released what it allocated.
-  ContextPtr ctxt(rc == EXR_ERR_SUCCESS ? raw : nullptr);
-  if (rc != EXR_ERR_SUCCESS) {
+  const ExrCoreFile file(path);
+  if (!file.ok()) {
+    const exr_result_t rc = file.result();
     if (rc == EXR_ERR_FILE_ACCESS) {
-      throw IoError(fmt::format("cannot read '{}': {}", path, exr_failure(rc)));
+      throw IoError(fmt::format("cannot read '{}': {}", path, ExrCoreFile::error(rc)));
     }
-    throw IoError(fmt::format("'{}' is not a readable OpenEXR file: {}", path, exr_failure(rc)));
+    throw IoError(
+        fmt::format("'{}' is not a readable OpenEXR file: {}", path, ExrCoreFile::error(rc)));
   }
   int parts = 0;
-  if (exr_get_count(ctxt.get(), &parts) != EXR_ERR_SUCCESS || parts < 1) {
+  if (exr_get_count(file.get(), &parts) != EXR_ERR_SUCCESS || parts < 1) {
     throw IoError(fmt::format("'{}' is a damaged OpenEXR file: it has no parts", path));
   }
   json info{{"path", path}, {"format", "OpenEXR"}, {"parts", json::array()}};
   for (int part = 0; part < parts; ++part)
-    info["parts"].push_back(part_json(ctxt.get(), part, path));
+    info["parts"].push_back(part_json(file.get(), part, path));
   return info;
 }
 

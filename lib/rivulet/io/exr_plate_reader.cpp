@@ -1,5 +1,5 @@
 // EXR plates through OpenEXR: part/view/layer selection (ImfMultiView.h naming conventions),
-// luminance/chroma through RgbaInputFile, float RGBA over the data window (issue 5).
+// luminance/chroma through RgbaInputFile, float RGBA (and a depth channel) over the data window.
 #include "rivulet/io/exr_plate_reader.h"
 
 #include <algorithm>
@@ -206,6 +206,35 @@ void read_luminance_chroma(const std::string& path, const std::string& prefix, P
   }
 }
 
+// The selected depth channel of the chosen part, into plate.depth.
+void read_depth_channel(Imf::MultiPartInputFile& file, const std::vector<PartChannels>& parts,
+                        int part, const std::string& depth, Plate& plate) {
+  const Imf::Header& h = file.header(part);
+  std::string name = depth;
+  for (const auto& pc : parts) {
+    if (pc.part != part) continue;
+    if (auto it = pc.base_to_full.find(depth); it != pc.base_to_full.end()) name = it->second;
+  }
+  if (!h.channels().findChannel(name)) {
+    std::string names;
+    for (auto it = h.channels().begin(); it != h.channels().end(); ++it) {
+      names += (names.empty() ? "" : ", ") + std::string(it.name());
+    }
+    throw IoError(
+        fmt::format("has no depth channel '{}' (--plate-depth); it has: {}", depth, names));
+  }
+  const Imath::Box2i dw(Imath::V2i(plate.data_window.min_x, plate.data_window.min_y),
+                        Imath::V2i(plate.data_window.max_x, plate.data_window.max_y));
+  const long width = plate.data_window.width();
+  plate.depth.assign(static_cast<std::size_t>(width * plate.data_window.height()), 0.0f);
+  Imf::FrameBuffer frame_buffer;
+  frame_buffer.insert(name, Imf::Slice::Make(Imf::FLOAT, plate.depth.data(), dw, sizeof(float),
+                                             sizeof(float) * static_cast<std::size_t>(width)));
+  Imf::InputPart in(file, part);
+  in.setFrameBuffer(frame_buffer);
+  in.readPixels(dw.min.y, dw.max.y);
+}
+
 }  // namespace
 
 PlateContents exr_plate_contents(const std::string& path) {
@@ -266,6 +295,8 @@ Plate read_exr_plate(const std::string& path, const ExrFileInfo& header,
     read_luminance_chroma(path, y.substr(0, y.size() - 1), plate);
     plate.source_channels = {y, choice.full[kChromaRY], choice.full[kChromaBY]};
     if (plate.has_alpha) plate.source_channels.push_back(choice.full[kAlpha]);
+    if (!selection.depth.empty())
+      read_depth_channel(file, parts, choice.part, selection.depth, plate);
     return plate;
   }
 
@@ -299,6 +330,8 @@ Plate read_exr_plate(const std::string& path, const ExrFileInfo& header,
       plate.rgba[4 * i + 1] = plate.rgba[4 * i + 2] = plate.rgba[4 * i];
     }
   }
+  if (!selection.depth.empty())
+    read_depth_channel(file, parts, choice.part, selection.depth, plate);
   return plate;
 }
 

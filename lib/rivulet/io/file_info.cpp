@@ -10,6 +10,7 @@
 
 #include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_core.h"
 #include "rivulet/io/exr_info.h"
 #include "rivulet/io/vdb_info.h"
 #include "rivulet/sim/sim_config.h"
@@ -142,7 +143,7 @@ FileKind sniff_file_kind(const std::string& path) {
   std::array<unsigned char, 8> magic{};
   in.read(reinterpret_cast<char*>(magic.data()), magic.size());
   const std::streamsize got = in.gcount();
-  if (got >= 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01) {
+  if (is_exr_magic(magic.data(), static_cast<std::size_t>(got))) {
     return FileKind::Exr;
   }
   // OpenVDB's magic is the int64 0x56444220 ("VDB ") written little-endian.

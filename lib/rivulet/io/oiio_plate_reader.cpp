@@ -1,5 +1,6 @@
-// Non-EXR plates through OIIO ImageInput (issue 5: not through ImageCache-backed ImageBufs,
-// which abort on some damaged files), with the spec validated before the pixel buffer exists.
+// Non-EXR plates through OIIO ImageInput (DESIGN.md "Errors and bad input": not through
+// ImageCache-backed ImageBufs, which abort on some damaged files), with the spec validated before
+// the pixel buffer exists.
 #include "rivulet/io/oiio_plate_reader.h"
 
 #include <OpenEXR/ImfFloatAttribute.h>

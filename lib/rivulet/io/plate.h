@@ -1,6 +1,6 @@
 /// @file plate.h
 /// @brief One frame of a live-action plate as the compositor consumes it (DESIGN.md
-/// "Compositing" step 1, issue 5): float RGBA over the data window, both windows, the file's
+/// "Compositing" step 1): float RGBA over the data window, both windows, the file's
 /// metadata as OpenEXR attributes that can be written back, and whether alpha is premultiplied.
 #pragma once
 
@@ -65,6 +65,9 @@ struct Plate {
   /// are not in it.
   std::vector<PlateAttribute> metadata;
   std::optional<PlateChromaticities> chromaticities;
+  /// Depth in metres over the data window, row by row like rgba, when PlateSelection::depth
+  /// named a channel (exr_plate_reader.h); else empty. Non-finite values are kept.
+  std::vector<float> depth;
   long nonfinite_replaced = 0;  ///< NaN/Inf sample values replaced while reading
 
   float* pixel(int x, int y) {

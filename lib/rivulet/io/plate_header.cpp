@@ -1,5 +1,5 @@
-// Plate header validation before decoding (issue 5 "Damaged input"): OpenEXR Core header parse,
-// then sizes, windows, channel names and part types checked against PlateLimits.
+// Plate header validation before decoding (DESIGN.md "Errors and bad input"): OpenEXR Core header
+// parse, then sizes, windows, channel names and part types checked against PlateLimits.
 #include "rivulet/io/plate_header.h"
 
 #include <algorithm>
@@ -7,21 +7,14 @@
 #include <cstring>
 #include <fstream>
 
-#include <OpenEXR/openexr.h>
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_core.h"
 
 namespace rivulet::io {
 
 namespace {
-
-thread_local std::string last_core_error;
-
-void capture_core_error(exr_const_context_t, exr_result_t code, const char* message) {
-  last_core_error =
-      fmt::format("{} ({})", message ? message : "", exr_get_error_code_as_string(code));
-}
 
 PixelBox to_box(const exr_attr_box2i_t& b) {
   return {b.min.x, b.min.y, b.max.x, b.max.y};
@@ -40,41 +33,12 @@ bool printable_name(const char* s, int length) {
   return true;
 }
 
-// Closes the Core context on every path.
-struct CoreContext {
-  exr_context_t ctx = nullptr;
-  ~CoreContext() {
-    if (ctx) exr_finish(&ctx);
-  }
-};
-
 void check(exr_result_t result, const char* what) {
   if (result == EXR_ERR_SUCCESS) return;
-  std::string detail =
-      last_core_error.empty() ? exr_get_default_error_message(result) : last_core_error;
-  throw IoError(fmt::format("damaged OpenEXR header: {}: {}", what, detail));
+  throw IoError(fmt::format("damaged OpenEXR header: {}: {}", what, ExrCoreFile::error(result)));
 }
 
 }  // namespace
-
-std::string printable(const std::string& name) {
-  std::string out;
-  for (unsigned char c : name) {
-    if (c >= 0x20 && c <= 0x7e)
-      out += static_cast<char>(c);
-    else
-      out += fmt::format("\\x{:02x}", c);
-  }
-  return out;
-}
-
-bool is_exr_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char magic[4] = {0, 0, 0, 0};
-  in.read(reinterpret_cast<char*>(magic), 4);
-  return in.gcount() == 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 &&
-         magic[3] == 0x01;
-}
 
 void validate_windows(const PixelBox& data_window, const PixelBox& display_window,
                       const PlateLimits& limits) {
@@ -115,19 +79,17 @@ void validate_windows(const PixelBox& data_window, const PixelBox& display_windo
 }
 
 ExrFileInfo inspect_exr_header(const std::string& path, const PlateLimits& limits) {
-  last_core_error.clear();
   exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-  init.error_handler_fn = &capture_core_error;
   init.max_image_width = limits.max_dimension;
   init.max_image_height = limits.max_dimension;
   init.max_tile_width = limits.max_dimension;
   init.max_tile_height = limits.max_dimension;
   init.flags = EXR_CONTEXT_FLAG_STRICT_HEADER | EXR_CONTEXT_FLAG_DISABLE_CHUNK_RECONSTRUCTION;
-  CoreContext core;
-  check(exr_start_read(&core.ctx, path.c_str(), &init), "reading the header");
+  const ExrCoreFile core(path, init);
+  check(core.result(), "reading the header");
 
   int part_count = 0;
-  check(exr_get_count(core.ctx, &part_count), "counting parts");
+  check(exr_get_count(core.get(), &part_count), "counting parts");
   if (part_count < 1 || part_count > limits.max_parts) {
     throw IoError(fmt::format("damaged OpenEXR header: {} parts (1 to {} accepted)", part_count,
                               limits.max_parts));
@@ -136,21 +98,21 @@ ExrFileInfo inspect_exr_header(const std::string& path, const PlateLimits& limit
   for (int p = 0; p < part_count; ++p) {
     ExrPartInfo part;
     const char* name = nullptr;
-    if (exr_get_name(core.ctx, p, &name) == EXR_ERR_SUCCESS && name) part.name = name;
+    if (exr_get_name(core.get(), p, &name) == EXR_ERR_SUCCESS && name) part.name = name;
     exr_storage_t storage = EXR_STORAGE_LAST_TYPE;
-    check(exr_get_storage(core.ctx, p, &storage), "reading the part type");
+    check(exr_get_storage(core.get(), p, &storage), "reading the part type");
     part.tiled = storage == EXR_STORAGE_TILED || storage == EXR_STORAGE_DEEP_TILED;
     part.deep = storage == EXR_STORAGE_DEEP_SCANLINE || storage == EXR_STORAGE_DEEP_TILED;
     exr_attr_box2i_t dw, disp;
-    check(exr_get_data_window(core.ctx, p, &dw), "reading the data window");
-    check(exr_get_display_window(core.ctx, p, &disp), "reading the display window");
+    check(exr_get_data_window(core.get(), p, &dw), "reading the data window");
+    check(exr_get_display_window(core.get(), p, &disp), "reading the display window");
     part.data_window = to_box(dw);
     part.display_window = to_box(disp);
     with_context(fmt::format("part {}", p),
                  [&] { validate_windows(part.data_window, part.display_window, limits); });
 
     const exr_attr_chlist_t* channels = nullptr;
-    check(exr_get_channels(core.ctx, p, &channels), "reading the channel list");
+    check(exr_get_channels(core.get(), p, &channels), "reading the channel list");
     if (!channels || channels->num_channels < 1 || channels->num_channels > limits.max_channels) {
       throw IoError(fmt::format("part {}: {} channels (1 to {} accepted)", p,
                                 channels ? channels->num_channels : 0, limits.max_channels));

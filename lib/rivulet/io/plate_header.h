@@ -1,5 +1,5 @@
 /// @file plate_header.h
-/// @brief Header validation of plate files before anything is decoded (issue 5 "Damaged
+/// @brief Header validation of plate files before anything is decoded (DESIGN.md "Errors and bad
 /// input"). OpenEXR headers are read with OpenEXR's Core C library, which allocates nothing
 /// large while parsing; then windows, channel names, sampling, part types and sizes are checked
 /// against limits, so an absurd size is refused with the size in the message before any pixel
@@ -48,9 +48,6 @@ struct ExrFileInfo {
   std::vector<ExrPartInfo> parts;
 };
 
-/// True when the file starts with OpenEXR's magic number.
-bool is_exr_file(const std::string& path);
-
 /// Reads and validates every part header of an EXR file. Throws IoError describing what is
 /// wrong (without the file name; callers add it as context).
 ExrFileInfo inspect_exr_header(const std::string& path, const PlateLimits& limits);
@@ -58,8 +55,5 @@ ExrFileInfo inspect_exr_header(const std::string& path, const PlateLimits& limit
 /// Checks windows against the limits (shared by the EXR and OIIO readers). Throws IoError.
 void validate_windows(const PixelBox& data_window, const PixelBox& display_window,
                       const PlateLimits& limits);
-
-/// `name` with anything outside printable ASCII shown as \xNN, for messages.
-std::string printable(const std::string& name);
 
 }  // namespace rivulet::io

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/io/exr_core.h"
 #include "rivulet/io/oiio_plate_reader.h"
 
 namespace rivulet::io {
@@ -67,6 +68,11 @@ Plate read_plate(const std::string& path, const PlateReadOptions& options) {
     } else {
       if (!options.selection.layer.empty() || !options.selection.view.empty()) {
         throw IoError("is not an OpenEXR file, so it has no layers or views to select");
+      }
+      if (!options.selection.depth.empty()) {
+        throw IoError(
+            fmt::format("is not an OpenEXR file, so it has no depth channel '{}' (--plate-depth)",
+                        options.selection.depth));
       }
       plate = read_oiio_plate(path, options.limits);
     }

@@ -1,8 +1,8 @@
 /// @file plate_reader.h
-/// @brief Reading one plate file, whatever its format (issue 5): OpenEXR through OpenEXR,
-/// everything else through OIIO's ImageInput. Headers are validated before decoding; every
-/// failure, whatever the library threw, becomes one IoError line that names the file; NaN and
-/// Inf samples are replaced and counted.
+/// @brief Reading one plate file, whatever its format (DESIGN.md "Compositing" step 1): OpenEXR
+/// through OpenEXR, everything else through OIIO's ImageInput. Headers are validated before
+/// decoding; every failure, whatever the library threw, becomes one IoError line that names the
+/// file; NaN and Inf samples are replaced and counted.
 ///
 ///   io::PlateReadOptions options;
 ///   options.selection.view = "left";

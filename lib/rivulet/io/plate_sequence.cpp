@@ -19,33 +19,33 @@ bool exists(const std::string& path) {
 }  // namespace
 
 MissingFrames parse_missing_frames(const std::string& text) {
-  if (text == "error") return MissingFrames::error;
-  if (text == "black") return MissingFrames::black;
-  if (text == "hold") return MissingFrames::hold;
+  if (text == "error") return MissingFrames::Error;
+  if (text == "black") return MissingFrames::Black;
+  if (text == "hold") return MissingFrames::Hold;
   throw UsageError(fmt::format("--missing-frames '{}': expected error, black or hold", text));
 }
 
 std::string to_string(MissingFrames policy) {
   switch (policy) {
-    case MissingFrames::black:
+    case MissingFrames::Black:
       return "black";
-    case MissingFrames::hold:
+    case MissingFrames::Hold:
       return "hold";
-    case MissingFrames::error:
+    case MissingFrames::Error:
       break;
   }
   return "error";
 }
 
-PlateSequence::PlateSequence(const std::string& pattern, const std::string& frame_list,
+PlateSequence::PlateSequence(const std::string& pattern, const std::vector<int>& frames,
                              PlateSequenceOptions options)
     : text_(pattern), options_(std::move(options)) {
   std::error_code ec;
   literal_ = std::filesystem::is_regular_file(pattern, ec);
   if (!literal_) pattern_ = core::FramePattern::parse(pattern);
   if (pattern_.has_token()) on_disk_ = pattern_.frames_on_disk();
-  if (!frame_list.empty()) {
-    frames_ = core::parse_frame_list(frame_list);
+  if (!frames.empty()) {
+    frames_ = frames;
   } else if (pattern_.has_token()) {
     frames_ = on_disk_;
     if (frames_.empty()) {
@@ -73,16 +73,16 @@ std::optional<int> PlateSequence::nearest_existing(int frame, bool earlier_first
 
 Plate PlateSequence::read(int frame, PlateSource* source) const {
   const std::string path = path_of(frame);
-  if (exists(path) || options_.missing == MissingFrames::error) {
+  if (exists(path) || options_.missing == MissingFrames::Error) {
     if (!exists(path)) {
       throw FrameError(fmt::format("plate frame {} is missing: '{}' does not exist", frame, path));
     }
     Plate plate = read_plate(path, options_.read);
     plate.frame = frame;
-    if (source) *source = PlateSource::file;
+    if (source) *source = PlateSource::File;
     return plate;
   }
-  const auto stand_in = nearest_existing(frame, options_.missing == MissingFrames::hold);
+  const auto stand_in = nearest_existing(frame, options_.missing == MissingFrames::Hold);
   if (!stand_in) {
     throw FrameError(fmt::format(
         "plate frame {} is missing ('{}') and no frame of '{}' exists to take its place", frame,
@@ -91,15 +91,15 @@ Plate PlateSequence::read(int frame, PlateSource* source) const {
   Plate plate = with_context(fmt::format("standing in for missing plate frame {}", frame),
                              [&] { return read_plate(path_of(*stand_in), options_.read); });
   plate.frame = frame;
-  if (options_.missing == MissingFrames::black) {
+  if (options_.missing == MissingFrames::Black) {
     std::fill(plate.rgba.begin(), plate.rgba.end(), 0.0f);
     if (!plate.has_alpha) {
       for (std::size_t i = 3; i < plate.rgba.size(); i += 4) plate.rgba[i] = 1.0f;
     }
     plate.nonfinite_replaced = 0;
-    if (source) *source = PlateSource::black;
+    if (source) *source = PlateSource::Black;
   } else if (source) {
-    *source = PlateSource::held;
+    *source = PlateSource::Held;
   }
   return plate;
 }

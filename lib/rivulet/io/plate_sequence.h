@@ -2,7 +2,7 @@
 /// @brief A plate as a frame sequence (`beach.####.exr`, `beach.%04d.dpx`, or one file), in the
 /// core frame grammar (lib/rivulet/core/frames.h), read frame by frame in any order. A missing
 /// frame is an error naming it, unless `--missing-frames black|hold` says to put black or the
-/// nearest earlier frame in its place (issue 5).
+/// nearest earlier frame in its place (DESIGN.md "Compositing" step 1).
 #pragma once
 
 #include <optional>
@@ -16,7 +16,7 @@
 namespace rivulet::io {
 
 /// What to do about a frame whose file does not exist.
-enum class MissingFrames { error, black, hold };
+enum class MissingFrames { Error, Black, Hold };
 
 /// "error", "black" or "hold"; throws UsageError listing them otherwise.
 MissingFrames parse_missing_frames(const std::string& text);
@@ -24,19 +24,19 @@ std::string to_string(MissingFrames policy);
 
 struct PlateSequenceOptions {
   PlateReadOptions read;
-  MissingFrames missing = MissingFrames::error;
+  MissingFrames missing = MissingFrames::Error;
 };
 
 /// How a frame was filled.
-enum class PlateSource { file, held, black };
+enum class PlateSource { File, Held, Black };
 
 class PlateSequence {
  public:
   /// `pattern`: a frame pattern or one file name (a name of an existing file is taken as that
-  /// file, even when it holds `#`, `@` or `%`). `frame_list`: oiiotool grammar ("1-8",
-  /// "1001-1100x2"); empty means every frame on disk (or the one file). Throws FrameError when
-  /// no frame is given and none is found, naming the pattern.
-  PlateSequence(const std::string& pattern, const std::string& frame_list,
+  /// file, even when it holds `#`, `@` or `%`). `frames`: the frames to read, in order (as
+  /// core::parse_frame_list gives them); empty means every frame on disk (or the one file).
+  /// Throws FrameError when no frame is given and none is found, naming the pattern.
+  PlateSequence(const std::string& pattern, const std::vector<int>& frames,
                 PlateSequenceOptions options = {});
 
   const std::vector<int>& frames() const { return frames_; }

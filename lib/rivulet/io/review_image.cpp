@@ -1,5 +1,5 @@
 // Review images: display-window cut, burn-in text (OIIO render_text with DejaVu Sans), and
-// atomic PNG/JPEG/TIFF/DPX output through OIIO ImageOutput (issue 5).
+// atomic PNG/JPEG/TIFF/DPX output through OIIO ImageOutput.
 #include "rivulet/io/review_image.h"
 
 #include <algorithm>
@@ -81,9 +81,9 @@ void burn_in(RgbaImage& image, const std::vector<std::string>& lines, TextCorner
     throw IoError("burn-in needs a font: install Debian's fonts-dejavu-core");
   }
   OIIO::ImageBuf buf(float_spec(image), image.rgba.data());
-  const int size = std::max(10, image.height / (corner == TextCorner::top_left ? 12 : 28));
+  const int size = std::max(10, image.height / (corner == TextCorner::TopLeft ? 12 : 28));
   const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-  int y = corner == TextCorner::top_left
+  int y = corner == TextCorner::TopLeft
               ? size * 3 / 2
               : image.height - size / 2 - int(lines.size() - 1) * (size * 5 / 4);
   for (const auto& line : lines) {

@@ -1,5 +1,5 @@
 /// @file review_image.h
-/// @brief Review images (issue 5, DESIGN.md "Compositing" step 8): a plate or comp frame cut to
+/// @brief Review images (DESIGN.md "Compositing" step 8): a plate or comp frame cut to
 /// its display window, optional burn-in text, and PNG/JPEG/TIFF/DPX output through OIIO's
 /// ImageOutput, written atomically. The display/view transform itself is color::ColorSystem's.
 ///
@@ -34,12 +34,12 @@ RgbaImage display_window_image(const Plate& plate);
 std::string burn_in_font();
 
 /// Where burn-in text goes.
-enum class TextCorner { bottom_left, top_left };
+enum class TextCorner { BottomLeft, TopLeft };
 
 /// Draws `lines` of white text with a dark shadow in a corner, sized to the image height.
 /// Throws IoError when no font is found (naming the package to install).
 void burn_in(RgbaImage& image, const std::vector<std::string>& lines,
-             TextCorner corner = TextCorner::bottom_left);
+             TextCorner corner = TextCorner::BottomLeft);
 
 /// How a review image is written.
 struct ReviewImageOptions {

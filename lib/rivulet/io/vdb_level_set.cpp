@@ -79,7 +79,7 @@ class TileWriter {
       : field_(field),
         voxel_(o.voxel_m),
         band_(o.half_width_voxels * o.voxel_m),
-        sign_(o.face == field::DropsFace::Near ? 1 : -1),
+        sign_(o.face == sim::DropsSide::Near ? 1 : -1),
         n_low_(lowest_row(o)),
         velocity_(o.velocity) {}
 
@@ -164,7 +164,7 @@ openvdb::math::Transform::Ptr droplet_transform(const LevelSetOptions& o) {
   }
   auto transform = openvdb::math::Transform::createLinearTransform(o.voxel_m);
   const int n_low = lowest_row(o);
-  const double offset = o.face == field::DropsFace::Near
+  const double offset = o.face == sim::DropsSide::Near
                             ? (n_low + 0.5) * o.voxel_m
                             : -o.glass_thickness_m - (n_low - 0.5) * o.voxel_m;
   transform->postTranslate(openvdb::Vec3d(0, 0, offset));

@@ -25,7 +25,7 @@ namespace rivulet::io {
 struct LevelSetOptions {
   double voxel_m = 0.25e-3;        ///< voxel edge (world units are metres)
   double half_width_voxels = 3.0;  ///< narrow band each side of the surface
-  field::DropsFace face = field::DropsFace::Far;
+  sim::DropsSide face = sim::DropsSide::Far;
   double glass_thickness_m = 5e-3;  ///< the far face is z = -glass_thickness
   bool velocity = false;            ///< also build the `velocity` grid
 };

@@ -12,11 +12,11 @@
 namespace rivulet::io {
 
 openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Droplet>& drops,
-                                                      field::DropsFace face,
+                                                      sim::DropsSide face,
                                                       double glass_thickness_m) {
   namespace pts = openvdb::points;
   openvdb::initialize();
-  const double z_face = face == field::DropsFace::Near ? 0.0 : -glass_thickness_m;
+  const double z_face = face == sim::DropsSide::Near ? 0.0 : -glass_thickness_m;
   std::vector<openvdb::Vec3R> positions;
   std::vector<openvdb::Vec3f> velocities;
   std::vector<float> volumes;

@@ -16,7 +16,7 @@ namespace rivulet::io {
 /// Points for the drops with a positive volume and a finite position. The grid's voxel size is
 /// picked by openvdb::points::computeVoxelSize (about 8 points a voxel).
 openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Droplet>& drops,
-                                                      field::DropsFace face,
+                                                      sim::DropsSide face,
                                                       double glass_thickness_m);
 
 }  // namespace rivulet::io

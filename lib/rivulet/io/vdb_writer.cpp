@@ -18,7 +18,7 @@ void insert_metadata(openvdb::MetaMap& meta, const AovHeader& h) {
   meta.insertMeta(kAttrFrame, openvdb::Int32Metadata(h.frame));
   meta.insertMeta(kAttrPaneSize,
                   openvdb::Vec2DMetadata(openvdb::Vec2d(h.pane_width_m, h.pane_height_m)));
-  meta.insertMeta(kAttrDropsSide, openvdb::StringMetadata(drops_side_name(h.drops_side)));
+  meta.insertMeta(kAttrDropsSide, openvdb::StringMetadata(sim::drops_side_name(h.drops_side)));
   meta.insertMeta(kAttrGlassThickness, openvdb::DoubleMetadata(h.glass_thickness_m));
   meta.insertMeta(kAttrVersion, openvdb::StringMetadata(h.version));
   meta.insertMeta(kAttrConfigHash, openvdb::StringMetadata(h.config_hash));

@@ -12,7 +12,7 @@ constexpr double kWaterViscosity_Pa_s = 1.0e-3;  ///< at 20 C
 constexpr double kAirDensity_kg_m3 = 1.204;      ///< at 20 C, sea level
 /// Capillary length sqrt(gamma / (rho g)), about 2.7 mm.
 constexpr double kCapillaryLength_m = 2.7121e-3;
-/// Furmidge's retention prefactor k (issue #3: k ~ pi/4).
+/// Furmidge's retention prefactor k (DESIGN.md "Simulation model": k ~ pi/4).
 constexpr double kFurmidgeK = kPi / 4.0;
 
 }  // namespace rivulet::sim

@@ -9,11 +9,9 @@
 #include <vector>
 
 #include "rivulet/core/animated.h"
+#include "rivulet/sim/drops_side.h"
 
 namespace rivulet::sim {
-
-/// Which face of the glass carries the water (DESIGN.md "Units and coordinates").
-enum class DropsSide { Far, Near };
 
 struct PaneParams {
   double width_m = 0.5;

@@ -1,4 +1,5 @@
-// Furmidge retention (Furmidge 1962; k = pi/4 as in issue #3) for the thesis's critical masses.
+// Furmidge retention (Furmidge 1962; k = pi/4, DESIGN.md "Simulation model") for the thesis's
+// critical masses.
 #include "rivulet/sim/pinning.h"
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// The config schema of the simulation (issue #3 "Config") and its translation to SI units.
+// The config schema of the simulation (DESIGN.md "Simulation model") and its translation to SI
+// units.
 #include "rivulet/sim/sim_config.h"
 
 #include <cmath>
@@ -92,21 +93,25 @@ core::Schema sim_schema() {
   return s;
 }
 
-SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* source) {
-  SimParams p;
-  p.seed = static_cast<std::uint64_t>(c.integer("seed"));
-  p.time.fps = c.number("time.fps");
-  p.time.substeps = static_cast<int>(c.integer("time.substeps"));
-  p.time.start_frame = c.integer("time.start_frame");
-  p.time.preroll_s = c.number("time.preroll_s");
+// The steps of params_from_config, one group of keys each (`source` locates errors).
+namespace {
 
-  p.pane.width_m = c.number("pane.width_m");
-  p.pane.height_m = c.number("pane.height_m");
-  p.pane.tilt_deg = c.number("pane.tilt_deg");
-  p.pane.drops_side = c.string("pane.drops_side") == "near" ? DropsSide::Near : DropsSide::Far;
-  p.pane.glass_thickness_m = c.number("pane.glass_thickness_mm") * 1e-3;
+void read_time(const core::ResolvedConfig& c, TimeParams& t) {
+  t.fps = c.number("time.fps");
+  t.substeps = static_cast<int>(c.integer("time.substeps"));
+  t.start_frame = c.integer("time.start_frame");
+  t.preroll_s = c.number("time.preroll_s");
+}
 
-  SurfaceParams& s = p.surface;
+void read_pane(const core::ResolvedConfig& c, PaneParams& pane) {
+  pane.width_m = c.number("pane.width_m");
+  pane.height_m = c.number("pane.height_m");
+  pane.tilt_deg = c.number("pane.tilt_deg");
+  pane.drops_side = parse_drops_side(c.string("pane.drops_side"));
+  pane.glass_thickness_m = c.number("pane.glass_thickness_mm") * 1e-3;
+}
+
+void read_surface(const core::ResolvedConfig& c, const core::Config* source, SurfaceParams& s) {
   s.advancing_deg = c.number("surface.advancing_deg");
   s.receding_deg = c.number("surface.receding_deg");
   if (s.receding_deg > s.advancing_deg) {
@@ -143,8 +148,9 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   s.meander = c.number("surface.meander");
   s.max_radius_m = c.number("surface.max_radius_mm") * 1e-3;
   s.bead_fraction = c.number("surface.bead_fraction");
+}
 
-  RainParams& r = p.rain;
+void read_rain(const core::ResolvedConfig& c, const core::Config* source, RainParams& r) {
   r.rate_mm_h = c.animated("rain.rate_mm_h");
   if (c.has("rain.emit_mask")) r.emit_mask = c.string("rain.emit_mask");
   const std::string start = c.string("rain.start");
@@ -169,8 +175,9 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   }
   r.condensation_mm_h = c.number("rain.condensation_mm_h");
   r.condensation_volume_m3 = c.number("rain.condensation_volume_ul") * 1e-9;
+}
 
-  WindParams& w = p.wind;
+void read_wind(const core::ResolvedConfig& c, WindParams& w) {
   w.vector_m_s = c.animated_vec2("wind.vector_m_s");
   if (c.has("wind.target_m")) {
     w.has_target = true;
@@ -180,18 +187,16 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   if (c.has("wind.flow_map")) w.flow_map = c.string("wind.flow_map");
   w.flow_scale_m_s = c.number("wind.flow_scale_m_s");
   w.drag_coefficient = c.number("wind.drag_coefficient");
+}
 
-  p.environment.humidity = c.number("environment.humidity");
-  p.environment.temperature_c = c.number("environment.temperature_c");
-  p.retire.lifetime_s = c.number("retire.lifetime_s");
-  p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
-
-  // The drops straight from the resolved tree: a scripted scene may hold 100k of them.
+// The drops straight from the resolved tree: a scripted scene may hold 100k of them.
+std::vector<ScriptedDrop> read_drops(const core::ResolvedConfig& c, const core::Config* source) {
   const core::ConfigNode* items = c.tree().find("drops");
   const core::ConfigNode* given = source ? source->root().find("drops") : nullptr;
   const bool check = given && given->is_sequence();
-  if (!items) return p;
-  p.drops.reserve(items->size());
+  if (!items) return {};
+  std::vector<ScriptedDrop> drops;
+  drops.reserve(items->size());
   for (std::size_t k = 0; k < items->size(); ++k) {
     if (check && k < given->size()) {
       const core::ConfigNode& item = given->items()[k];
@@ -211,8 +216,26 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
       if (entry.key == "vx_m_s") d.vx_m_s = v;
       if (entry.key == "vy_m_s") d.vy_m_s = v;
     }
-    p.drops.push_back(d);
+    drops.push_back(d);
   }
+  return drops;
+}
+
+}  // namespace
+
+SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* source) {
+  SimParams p;
+  p.seed = static_cast<std::uint64_t>(c.integer("seed"));
+  read_time(c, p.time);
+  read_pane(c, p.pane);
+  read_surface(c, source, p.surface);
+  read_rain(c, source, p.rain);
+  read_wind(c, p.wind);
+  p.environment.humidity = c.number("environment.humidity");
+  p.environment.temperature_c = c.number("environment.temperature_c");
+  p.retire.lifetime_s = c.number("retire.lifetime_s");
+  p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
+  p.drops = read_drops(c, source);
   return p;
 }
 

@@ -1,5 +1,5 @@
 /// @file sim_config.h
-/// @brief The simulation's config keys (issue #3, DESIGN.md "Simulation model"): the schema
+/// @brief The simulation's config keys (DESIGN.md "Simulation model"): the schema
 /// with types, defaults and allowed ranges, the checks across keys, and the SimParams they
 /// give (config units - mm, deg, uL, mm/h - turned into SI).
 #pragma once

@@ -38,10 +38,8 @@ SurfaceGrid make_grid(const SimParams& p) {
 
 Simulation::Simulation(SimParams params, SimMaps maps)
     : params_(std::move(params)), maps_(std::move(maps)), grid_(make_grid(params_)) {
-  if (!maps_.flow.empty() && maps_.flow.channels < 2) {
-    throw ValueError("wind.flow_map has " + std::to_string(maps_.flow.channels) +
-                     " channel; expected at least 2 (air velocity x and y)");
-  }
+  with_context("wind.flow_map '" + params_.wind.flow_map + "'",
+               [&] { check_flow_map(maps_.flow); });
   field_ = SurfaceField(params_, maps_.affinity, grid_);
   field_.fill_grid_affinity(grid_);
   dt_ = 1.0 / (params_.time.fps * params_.time.substeps);

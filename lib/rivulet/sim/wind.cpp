@@ -2,6 +2,9 @@
 #include "rivulet/sim/wind.h"
 
 #include <cmath>
+#include <string>
+
+#include "rivulet/core/error.h"
 
 #include "rivulet/sim/constants.h"
 
@@ -32,6 +35,12 @@ Vec2 wind_velocity_m_s(const WindParams& wind, const Map2D& flow, double w, doub
     u.y += (2.0 * flow.sample(fu, fv, 1) - 1.0) * wind.flow_scale_m_s;
   }
   return u;
+}
+
+void check_flow_map(const Map2D& flow) {
+  if (flow.empty() || flow.channels >= 2) return;
+  throw ValueError("has " + std::to_string(flow.channels) +
+                   " channel; a flow map needs 2 (air velocity x, y)");
 }
 
 double drag_damping_kg_s(double area, double cd, Vec2 rel) {
