@@ -16,6 +16,7 @@
 /// (FNV-1a 64 of that YAML, as 16 hex digits) for output metadata and checkpoint checks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -74,7 +75,7 @@ class Config {
 };
 
 /// What a key may hold.
-enum class ValueKind { Number, Integer, Bool, String, Vec2, Animated, AnimatedVec2, List };
+enum class ValueKind { Number, Integer, Bool, String, Vec2, Animated, AnimatedVec2, List, Vec3 };
 
 /// One key of a Schema.
 struct KeySpec {
@@ -103,6 +104,9 @@ class Schema {
   Schema& optional_string(const std::string& key, const std::string& help = "");
   Schema& vec2(const std::string& key, std::optional<std::pair<double, double>> default_value,
                double min, double max, const std::string& help = "");
+  /// A 3-vector [x, y, z] (world-space velocities), each component in [min, max].
+  Schema& vec3(const std::string& key, std::array<double, 3> default_value, double min, double max,
+               const std::string& help = "");
   /// A number or [[frame, value], ...] keys.
   Schema& animated(const std::string& key, double default_value, double min, double max,
                    const std::string& help = "");
@@ -139,6 +143,7 @@ class ResolvedConfig {
   /// True when an optional key (optional_string, vec2 without default) has a value.
   bool has(const std::string& key) const;
   std::pair<double, double> vec2(const std::string& key) const;
+  std::array<double, 3> vec3(const std::string& key) const;
   Animated animated(const std::string& key) const;
   AnimatedVec2 animated_vec2(const std::string& key) const;
   /// The items of a list key, each resolved against the item schema.

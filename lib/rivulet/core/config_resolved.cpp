@@ -166,6 +166,15 @@ std::pair<double, double> ResolvedConfig::vec2(const std::string& key) const {
   return to_pair(required(tree(), key), key);
 }
 
+std::array<double, 3> ResolvedConfig::vec3(const std::string& key) const {
+  const ConfigNode& node = required(tree(), key);
+  if (!node.is_sequence() || node.size() != 3) {
+    throw std::logic_error(fmt::format("config key '{}' is not [x, y, z]", key));
+  }
+  return {to_double(node.items()[0], key), to_double(node.items()[1], key),
+          to_double(node.items()[2], key)};
+}
+
 Animated ResolvedConfig::animated(const std::string& key) const {
   const ConfigNode& node = required(tree(), key);
   if (node.is_scalar()) return Animated(to_double(node, key));

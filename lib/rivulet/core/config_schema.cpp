@@ -84,6 +84,8 @@ const char* kind_text(ValueKind kind) {
       return "[x, y] or a list of [frame, [x, y]] keys";
     case ValueKind::List:
       return "a list of maps";
+    case ValueKind::Vec3:
+      return "[x, y, z]";
   }
   return "a value";
 }
@@ -226,6 +228,17 @@ class Resolver {
     return out;
   }
 
+  ConfigNode triple(const KeySpec& spec, const ConfigNode& node, const std::string& label) const {
+    if (!node.is_sequence() || node.size() != 3) {
+      throw_at(node.mark(), fmt::format("{}: expected [x, y, z], got {}", label, describe(node)));
+    }
+    ConfigNode out = ConfigNode::sequence();
+    for (std::size_t i = 0; i < 3; ++i) {
+      out.push_back(number(spec, node.items()[i], fmt::format("{}[{}]", label, i)));
+    }
+    return out;
+  }
+
   ConfigNode animated(const KeySpec& spec, const ConfigNode& node, const std::string& key,
                       bool vec2) const {
     if (!node.is_sequence() || node.size() == 0) {
@@ -352,6 +365,8 @@ class Resolver {
         return animated(spec, node, key, true);
       case ValueKind::List:
         return list(spec, node, key);
+      case ValueKind::Vec3:
+        return triple(spec, node, key);
     }
     return ConfigNode::null();
   }
@@ -414,6 +429,13 @@ Schema& Schema::vec2(const std::string& key, std::optional<std::pair<double, dou
               max,
               {},
               help});
+}
+
+Schema& Schema::vec3(const std::string& key, std::array<double, 3> default_value, double min,
+                     double max, const std::string& help) {
+  ConfigNode node = ConfigNode::sequence();
+  for (double v : default_value) node.push_back(number_node(v));
+  return add({key, ValueKind::Vec3, std::move(node), min, max, {}, help});
 }
 
 Schema& Schema::animated(const std::string& key, double default_value, double min, double max,
