@@ -38,7 +38,8 @@ void expect_same(const SimState& a, const SimState& b) {
     EXPECT_EQ(a.drops[i].vy_m_s, b.drops[i].vy_m_s);
     EXPECT_EQ(a.drops[i].volume_m3, b.drops[i].volume_m3);
     EXPECT_EQ(a.drops[i].moving, b.drops[i].moving);
-    EXPECT_EQ(a.drops[i].steer, b.drops[i].steer);
+    EXPECT_EQ(a.drops[i].steer_tan, b.drops[i].steer_tan);
+    EXPECT_EQ(a.drops[i].steer_travel_m, b.drops[i].steer_travel_m);
   }
   EXPECT_EQ(a.film_m, b.film_m);
   EXPECT_EQ(a.frame, b.frame);

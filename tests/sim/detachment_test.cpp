@@ -60,6 +60,36 @@ TEST(Detachment, OnACeilingBigDropsFallSmallOnesHang) {
   }
 }
 
+// The case: 45/15 glass under a horizontal pane. A hanging drop keeps its cap (the
+// weight pulls it off the glass, it does not flatten it) at the mean angle 30 deg; it falls at
+// rho V g = 2 pi a gamma sin(30 deg), which with a = cbrt(cap_k V) is V = 168 uL. Fed by
+// condensation, the pendant drop grows without splitting until it drips at that size, and the
+// drip is booked as removed.
+TEST(Detachment, APendantDropGrowsUntilItDripsAtTheCriterion) {
+  const double theta = 30 * kPi / 180;
+  const double vc = detach_volume(theta);
+  EXPECT_NEAR(vc, 168e-9, 2e-9);
+  SimParams p;
+  p.pane = {0.1, 0.1, 180, DropsSide::Far, 0.005};
+  p.surface.heterogeneity = 0;
+  p.surface.film_m = 0;
+  p.environment.humidity = 1.0;
+  p.time.substeps = 2;
+  p.rain.condensation_mm_h = 7.2;  // 2e-6 m/s on 0.01 m^2: 0.42 uL a substep to one drop
+  p.rain.condensation_nucleation = 0;
+  p.drops = {{0.05, 0.05, 160e-9, 0, 0}};
+  Simulation sim(p);
+  double last_m3 = 0;
+  for (int f = 0; f < 24 && sim.budget().removed_m3 == 0; ++f) {
+    if (!sim.drops().empty()) last_m3 = sim.drops()[0].volume_m3;
+    ASSERT_LE(sim.drops().size(), 1u);  // never split
+    sim.step_frame();
+  }
+  EXPECT_GT(sim.budget().removed_m3, 0.0);
+  EXPECT_NEAR(sim.budget().removed_m3, vc, 0.5e-9);  // within one substep of growth
+  EXPECT_LE(last_m3, vc);
+}
+
 TEST(Detachment, NeverOnAPaneFacingUp) {
   SimParams p;
   p.pane = {0.1, 0.1, 60, DropsSide::Far, 0.005};

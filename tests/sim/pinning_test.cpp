@@ -3,6 +3,7 @@
 #include "rivulet/sim/pinning.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -45,8 +46,9 @@ SimParams still_pane() {
   return p;
 }
 
-bool slides(double volume_m3) {
+bool slides(double volume_m3, double tilt_deg = 90) {
   SimParams p = still_pane();
+  p.pane.tilt_deg = tilt_deg;
   p.drops.push_back({0.1, 0.15, volume_m3, 0, 0});
   Simulation sim(p);
   sim.step_frame();
@@ -73,6 +75,50 @@ TEST(Pinning, MovingDropStopsBelowTheDynamicThreshold) {
     for (int f = 0; f < 12; ++f) sim.step_frame();
     EXPECT_EQ(sim.drops().at(0).moving, keeps) << volume;
   }
+}
+
+// The model's contact width w(V) = 2a, worked out here from its stated shape (puddle.h): a cap
+// at the mean angle whose height h_cap saturates as h = h_cap / (1 + (h_cap/h_p)^4)^(1/4),
+// h_p = 2 l_c sin(theta/2) / sqrt(cos tilt), with V = pi h (3a^2 + h^2) / 6.
+double model_width_m(double volume_m3, double tilt_rad) {
+  const double theta = 30 * kPi / 180, t = std::tan(theta / 2);
+  const double a_cap = std::cbrt(6 * volume_m3 / (kPi * t * (3 + t * t)));
+  const double h_cap = a_cap * t;
+  const double l_c = std::sqrt(0.072 / (998.2 * 9.80665));
+  const double h_p = 2 * l_c * std::sin(theta / 2) / std::sqrt(std::cos(tilt_rad));
+  const double h = h_cap / std::pow(1 + std::pow(h_cap / h_p, 4), 0.25);
+  return 2 * std::sqrt((6 * volume_m3 / (kPi * h) - h * h) / 3);
+}
+
+// Furmidge's balance rho V g sin(alpha) = k gamma w(V) (cos theta_r - cos theta_a), solved for V.
+double furmidge_volume_m3(double tilt_rad) {
+  const double retention = kPi / 4 * 0.072 * (std::cos(kPi / 12) - std::cos(kPi / 4));
+  double lo = 1e-10, hi = 1e-5;
+  for (int k = 0; k < 200; ++k) {
+    const double v = std::sqrt(lo * hi);
+    (998.2 * v * 9.80665 * std::sin(tilt_rad) > retention * model_width_m(v, tilt_rad) ? hi : lo) =
+        v;
+  }
+  return lo;
+}
+
+TEST(Pinning, CriticalVolumeAgainstTiltFollowsFurmidge) {
+  std::vector<double> found;
+  for (double tilt_deg : {30.0, 45.0, 60.0, 90.0}) {
+    double lo = 1e-9, hi = 2e-7;  // bisect on what the simulation does
+    for (int k = 0; k < 30; ++k) {
+      const double v = std::sqrt(lo * hi);
+      (slides(v, tilt_deg) ? hi : lo) = v;
+    }
+    const double expected = furmidge_volume_m3(tilt_deg * kPi / 180);
+    EXPECT_NEAR(hi, expected, 0.15 * expected) << tilt_deg;
+    found.push_back(hi);
+  }
+  // Similar caps would give V ~ (sin alpha)^(-3/2): 2.83 between 30 and 90 degrees; the
+  // flattening of the larger drops at 30 degrees makes it steeper, towards (sin alpha)^-2 = 4.
+  const double ratio = found[0] / found[3];
+  EXPECT_GT(ratio, 2.83);
+  EXPECT_LT(ratio, 4.0);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "rivulet/sim/rain_catch.h"
+
 #include <gtest/gtest.h>
 #include <oneapi/tbb/global_control.h>
 
@@ -70,6 +72,7 @@ TEST(Simulation, BookkeepingOverALongRainyRun) {
   SimParams p = window();
   p.rain.rate_mm_h = core::Animated({{1, 5}, {120, 60}});
   p.wind.vector_m_s = core::AnimatedVec2(1.0, 0.0);
+  p.wind.air_m_s = {0.0, 0.0, 3.0};  // towards the camera: onto the far face of the window
   p.environment.humidity = 0.4;
   p.rain.start = StartState::Scatter;
   p.rain.start_count = 50;
@@ -83,12 +86,14 @@ TEST(Simulation, BookkeepingOverALongRainyRun) {
   EXPECT_GT(s.budget.evaporated_m3, 0);
   EXPECT_GT(s.film_m3, 0);
   // emitted: 50 start drops of 2-10 uL + rain on 0.09 m^2 rising 5 -> 60 mm/h over the first
-  // 5 s (mean 32.5) and held at 60 for the next 5 s
-  const double rain_m3 = (32.5 + 60) / 2 * 1e-3 / 3600 * 0.09 * 10;
+  // 5 s (mean 32.5) and held at 60 for the next 5 s, times the window's catch in a 3 m/s wind
+  // (rain_catch_test checks that factor by itself; it changes by < 1 % over 5..60 mm/h)
+  const double c = mean_catch_factor(rain_geometry(p.pane, p.wind), 30, 0.2e-3, 6e-3);
+  const double rain_m3 = c * (32.5 + 60) / 2 * 1e-3 / 3600 * 0.09 * 10;
   EXPECT_NEAR(s.budget.emitted_m3, rain_m3 + 50 * 6e-9, 0.03 * rain_m3);
 }
 
-TEST(Simulation, SplitsPastTheMaxRadius) {
+TEST(Simulation, RunningDropsSplitPastTheMaxRadius) {
   SimParams p = window();
   p.surface.max_radius_m = 3e-3;
   p.surface.film_m = 0;  // no trail: the volume stays in drops
@@ -103,6 +108,7 @@ TEST(Simulation, SplitsPastTheMaxRadius) {
   EXPECT_EQ(sim.drops()[0].volume_m3, 15e-9);
   EXPECT_EQ(sim.drops()[1].volume_m3, 15e-9);
   EXPECT_GT(sim.drops()[1].y_m, sim.drops()[0].y_m);  // the new half is behind, up the pane
+  EXPECT_LE(sim.drops()[1].y_m, 0.25);                // where the drop was, never above
 }
 
 TEST(Simulation, SameResultWithOneOrTwoThreads) {
@@ -110,6 +116,7 @@ TEST(Simulation, SameResultWithOneOrTwoThreads) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     SimParams p = window();
     p.rain.rate_mm_h = core::Animated(30.0);
+    p.wind.air_m_s = {0.0, 0.0, 4.0};
     p.rain.start = StartState::Scatter;
     p.rain.start_count = 20000;  // enough drops for the parallel path
     p.rain.start_volume_min_m3 = 0.2e-9;

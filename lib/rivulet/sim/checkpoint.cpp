@@ -13,7 +13,7 @@ namespace rivulet::sim {
 namespace {
 
 constexpr char kMagic[8] = {'R', 'V', 'L', 'T', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
@@ -87,7 +87,7 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-constexpr std::uint64_t kDropBytes = 8 * 13;
+constexpr std::uint64_t kDropBytes = 8 * 14;
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -143,7 +143,8 @@ void write_checkpoint(const std::string& path, const SimState& s, const std::str
     w.f64(d.off_pane_s);
     w.u64(d.moving ? 1 : 0);
     w.i64(d.cell);
-    w.i64(d.steer);
+    w.f64(d.steer_tan);
+    w.f64(d.steer_travel_m);
     w.f64(d.bead_travel_m);
   }
   w.u64(fnv1a(w.bytes()));
@@ -195,7 +196,8 @@ SimState read_checkpoint(const std::string& path, const std::string& expected_ha
     d.off_pane_s = r.f64();
     d.moving = r.u64() != 0;
     d.cell = static_cast<std::int32_t>(r.i64());
-    d.steer = static_cast<std::int32_t>(r.i64());
+    d.steer_tan = r.f64();
+    d.steer_travel_m = r.f64();
     d.bead_travel_m = r.f64();
   }
   if (r.pos() != body.size()) throw IoError(path + ": checkpoint has trailing data");

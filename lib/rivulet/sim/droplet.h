@@ -17,8 +17,9 @@ struct Droplet {
   double off_pane_s = 0;          ///< time spent outside the pane (retired after a lifetime)
   bool moving = false;            ///< pinned (false) or sliding (true): hysteresis state
   std::int32_t cell = -1;         ///< coarse grid cell it was last booked in (-1: none)
-  std::int32_t steer = 0;         ///< Algorithm 2's choice below: -1 left, 0 down, +1 right
-  double bead_travel_m = 0;       ///< distance slid fast since it last shed a bead
+  double steer_tan = 0;           ///< meander heading: tan of its angle off the drive's direction
+  double steer_travel_m = -1;     ///< slid since the last heading decision (< 0: none yet)
+  double bead_travel_m = 0;       ///< distance slid pearling since it last shed a pearl
 };
 
 }  // namespace rivulet::sim

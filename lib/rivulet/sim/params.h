@@ -3,6 +3,7 @@
 /// from a config by params_from_config (sim_config.h), or directly in tests and benchmarks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -21,6 +22,9 @@ struct PaneParams {
   double tilt_deg = 90.0;  ///< from horizontal; 90 is a window, > 90 overhangs (drops hang)
   DropsSide drops_side = DropsSide::Far;
   double glass_thickness_m = 0.005;
+  /// The pane's velocity in the camera frame (x right, y up the pane, z towards the camera), m/s:
+  /// a moving car's windshield meets the rain and the air at this speed.
+  std::array<double, 3> velocity_m_s{0.0, 0.0, 0.0};
 };
 
 struct TimeParams {
@@ -49,8 +53,8 @@ struct SurfaceParams {
   double trail_min_m3 = 0.05e-9;  ///< Kaneda m_min as a volume
   double trail_w2 = 0.1;          ///< Kaneda w2
   double meander = 0.3;           ///< lateral steering force over the downhill weight
-  double max_radius_m = 0.0;      ///< split past this base radius; 0: 1.5 capillary lengths
-  double bead_fraction = 0.03;    ///< volume fraction a fast drop sheds per bead
+  double max_radius_m = 0.0;      ///< art-direction cap: a RUNNING drop past it splits; 0: none
+  double bead_fraction = 0.03;    ///< volume fraction a pearling drop sheds per pearl
   std::string affinity_map;       ///< path (loaded by the caller into SimMaps)
   AffinityGradient gradient = AffinityGradient::None;
   double gradient_from = 40, gradient_to = 255;  ///< code values at the start and end
@@ -65,8 +69,10 @@ struct RainParams {
   int start_count = 100;
   double start_volume_min_m3 = 2e-9, start_volume_max_m3 = 10e-9;
   double min_diameter_m = 0.2e-3, max_diameter_m = 6e-3;  ///< raindrop sizes drawn
-  double condensation_mm_h = 0.0;  ///< water condensing on the glass, as tiny static drops
-  double condensation_volume_m3 = 0.02e-9;
+  double condensation_mm_h = 0.0;           ///< water condensing on the glass, as tiny static drops
+  double condensation_volume_m3 = 0.02e-9;  ///< volume of a condensation nucleus
+  double condensation_nucleation = 0.2;     ///< share of the condensing water that nucleates
+  bool splash = true;                       ///< impacts above Mundo's K = 57.7 splash
 };
 
 struct WindParams {
@@ -77,6 +83,10 @@ struct WindParams {
   std::string flow_map;       ///< path (loaded by the caller into SimMaps); channels 0,1
   double flow_scale_m_s = 5;  ///< flow map value 0..1 maps to -scale..+scale
   double drag_coefficient = 0.8;
+  /// Air velocity in the camera frame (m/s): carries the rain onto the pane and, projected onto
+  /// the pane (relative to pane.velocity_m_s) and scaled by boundary_factor, drags the drops.
+  std::array<double, 3> air_m_s{0.0, 0.0, 0.0};
+  double boundary_factor = 0.5;  ///< air speed at drop height over the free stream
 };
 
 struct EnvironmentParams {

@@ -34,6 +34,28 @@ core::Schema drop_item_schema() {
   return item;
 }
 
+// Keys of rain from a direction, splashes and breath figures (rain_catch.h, splash.h,
+// breath_figure.h).
+void add_weather_keys(core::Schema& s) {
+  s.vec3("pane.velocity_m_s", {0.0, 0.0, 0.0}, -200, 200,
+         "pane velocity [x, y, z] in the camera frame (m/s), e.g. a moving car's windshield");
+  s.vec3("wind.air_m_s", {0.0, 0.0, 0.0}, -200, 200,
+         "air velocity [x, y, z] in the camera frame (m/s): carries rain, drags drops");
+  s.number("wind.boundary_factor", 0.5, 0, 1,
+           "air speed at drop height over the free stream (wind.air_m_s drag)");
+  s.boolean("rain.splash", true, "impacts above Mundo's K = 57.7 splash into satellites");
+  s.number("rain.condensation_nucleation", 0.2, 0, 1,
+           "share of the condensing water that nucleates new drops (the rest grows drops)");
+}
+
+void read_weather_keys(const core::ResolvedConfig& c, SimParams& p) {
+  p.pane.velocity_m_s = c.vec3("pane.velocity_m_s");
+  p.wind.air_m_s = c.vec3("wind.air_m_s");
+  p.wind.boundary_factor = c.number("wind.boundary_factor");
+  p.rain.splash = c.boolean("rain.splash");
+  p.rain.condensation_nucleation = c.number("rain.condensation_nucleation");
+}
+
 }  // namespace
 
 core::Schema sim_schema() {
@@ -66,9 +88,11 @@ core::Schema sim_schema() {
       .number("surface.trail_min_ul", 0.05, 0, 1000, "Kaneda m_min (uL)")
       .number("surface.trail_w2", 0.1, 0.001, 1, "Kaneda w2")
       .number("surface.meander", 0.3, 0, 5, "meander steering force over downhill weight")
-      .number("surface.max_radius_mm", 0, 0, 1000, "split past this base radius; 0: 1.5 l_c")
-      .number("surface.bead_fraction", 0.03, 0, 0.5, "volume fraction shed per bead");
-  s.animated("rain.rate_mm_h", 0, 0, 1000, "rain arriving per pane area (mm/h)")
+      .number("surface.max_radius_mm", 0, 0, 1000,
+              "art-direction cap: a running drop past this base radius splits; 0: none")
+      .number("surface.bead_fraction", 0.03, 0, 0.5,
+              "volume fraction a pearling drop sheds per pearl");
+  s.animated("rain.rate_mm_h", 0, 0, 1000, "rainfall through a horizontal surface (mm/h)")
       .optional_string("rain.emit_mask", "emit mask image (first channel 0..1)")
       .string("rain.start", "none", {"none", "scatter", "row"}, "start state (thesis 16.3)")
       .integer("rain.start_count", 100, 0, 10000000, "drops of the start state")
@@ -77,7 +101,7 @@ core::Schema sim_schema() {
       .number("rain.min_diameter_mm", 0.2, 0.01, 10, "smallest raindrop drawn (mm)")
       .number("rain.max_diameter_mm", 6, 0.01, 10, "largest raindrop drawn (mm)")
       .number("rain.condensation_mm_h", 0, 0, 1000, "water condensing on the glass (mm/h)")
-      .number("rain.condensation_volume_ul", 0.02, 1e-5, 100, "condensation drop volume (uL)");
+      .number("rain.condensation_volume_ul", 0.02, 1e-5, 100, "condensation nucleus volume (uL)");
   s.animated_vec2("wind.vector_m_s", std::make_pair(0.0, 0.0), -200, 200, "air velocity (m/s)")
       .vec2("wind.target_m", std::nullopt, -1e4, 1e4, "air flows towards this point (13.4)")
       .number("wind.target_speed_m_s", 5, 0, 200, "air speed towards the target (m/s)")
@@ -89,6 +113,7 @@ core::Schema sim_schema() {
   s.number("retire.lifetime_s", 0.5, 0, 1e6, "time off the pane before removal (s)")
       .number("retire.min_volume_ul", 0.005, 1e-7, 100, "smaller drops join the film (uL)");
   s.list("drops", drop_item_schema(), "scripted initial drops");
+  add_weather_keys(s);
   return s;
 }
 
@@ -185,6 +210,7 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   p.environment.temperature_c = c.number("environment.temperature_c");
   p.retire.lifetime_s = c.number("retire.lifetime_s");
   p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
+  read_weather_keys(c, p);
 
   // The drops straight from the resolved tree: a scripted scene may hold 100k of them.
   const core::ConfigNode* items = c.tree().find("drops");

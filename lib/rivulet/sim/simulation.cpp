@@ -16,6 +16,7 @@
 #include "rivulet/sim/grid_walk.h"
 #include "rivulet/sim/meander.h"
 #include "rivulet/sim/pinning.h"
+#include "rivulet/sim/puddle.h"
 #include "rivulet/sim/split.h"
 #include "rivulet/sim/wind.h"
 
@@ -50,8 +51,13 @@ Simulation::Simulation(SimParams params, SimMaps maps)
   if (std::abs(g_tangential_) < 1e-12) g_tangential_ = 0;
   evap_drive_ =
       evaporation_drive_kg_m_s(params_.environment.humidity, params_.environment.temperature_c);
-  max_radius_m_ =
-      params_.surface.max_radius_m > 0 ? params_.surface.max_radius_m : 1.5 * kCapillaryLength_m;
+  max_radius_m_ = params_.surface.max_radius_m;
+  puddle_scale_m_ = sim::puddle_height_m(kPi, tilt_rad_);
+  max_steer_rad_ = std::atan(params_.surface.meander);
+  air_pane_x_m_s_ =
+      params_.wind.boundary_factor * (params_.wind.air_m_s[0] - params_.pane.velocity_m_s[0]);
+  air_pane_y_m_s_ =
+      params_.wind.boundary_factor * (params_.wind.air_m_s[1] - params_.pane.velocity_m_s[1]);
   kaneda_.m_min_kg = kWaterDensity_kg_m3 * params_.surface.trail_min_m3;
   kaneda_.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * grid_.cell_area_m2();
   kaneda_.w2 = params_.surface.trail_w2;
@@ -61,7 +67,7 @@ Simulation::Simulation(SimParams params, SimMaps maps)
   const auto& w = params_.wind;
   wind_active_ = !w.vector_m_s.x().is_constant() || !w.vector_m_s.y().is_constant() ||
                  w.vector_m_s.at(0)[0] != 0 || w.vector_m_s.at(0)[1] != 0 || w.has_target ||
-                 !maps_.flow.empty();
+                 !maps_.flow.empty() || air_pane_x_m_s_ != 0 || air_pane_y_m_s_ != 0;
   emit_initial();
 }
 
@@ -69,8 +75,17 @@ std::int64_t Simulation::first_simulated_frame() const {
   return params_.time.start_frame - preroll_frames_;
 }
 
+double Simulation::radius_of(double volume_m3, const SurfaceProps& p) const {
+  if (puddle_scale_m_ <= 0) return std::cbrt(p.cap_k * volume_m3);
+  return drop_base_radius_m(volume_m3, p.cap_k, p.tan_half, puddle_scale_m_ * p.sin_half);
+}
+
 double Simulation::base_radius_m(const Droplet& d) const {
-  return std::cbrt(field_.at(d.x_m, d.y_m).cap_k * d.volume_m3);
+  return radius_of(d.volume_m3, field_.at(d.x_m, d.y_m));
+}
+
+double Simulation::puddle_height_m(double contact_angle_rad) const {
+  return sim::puddle_height_m(contact_angle_rad, tilt_rad_);
 }
 
 void Simulation::advance_to(std::int64_t frame) {
@@ -87,9 +102,12 @@ void Simulation::step_frame() {
 void Simulation::substep(std::int64_t frame, int s) {
   const double frame_time =
       static_cast<double>(frame - 1) + static_cast<double>(s + 1) / params_.time.substeps;
+  substep_ = s;
   const std::size_t before_emit = state_.drops.size();
   emit(frame_time);
   const std::size_t n = state_.drops.size();
+  // condensation's growth share, booked here for all n drops (each gets exactly this much)
+  state_.budget.emitted_m3 += condense_per_drop_m3_ * static_cast<double>(n);
   radius_.resize(n);
   x_prev_.resize(n);
   y_prev_.resize(n);
@@ -135,8 +153,17 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
     y_prev_[i] = d.y_m;
     std::uint8_t flags = 0;
     const SurfaceProps& p = field_.at(d.x_m, d.y_m);
-    d.contact_angle_rad = p.mean_rad;
-    const double a = std::cbrt(p.cap_k * d.volume_m3);
+    d.volume_m3 += condense_per_drop_m3_;
+    double a;
+    if (puddle_scale_m_ > 0) {
+      const DropShape shape =
+          drop_shape(d.volume_m3, p.mean_rad, p.cap_k, p.tan_half, puddle_scale_m_ * p.sin_half);
+      a = shape.base_radius_m;
+      d.contact_angle_rad = shape.apparent_angle_rad;
+    } else {
+      a = std::cbrt(p.cap_k * d.volume_m3);
+      d.contact_angle_rad = p.mean_rad;
+    }
     double dv = 0;
     if (evap_drive_ > 0) {
       dv = std::min(d.volume_m3, kPi * a * evap_drive_ * p.evap_shape * dt / kWaterDensity_kg_m3);
@@ -160,11 +187,12 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
     }
     const double w = 2.0 * a;
     Vec2 force{0.0, -m * g_tangential_ * kr};
-    if (d.moving && d.steer != 0) force.x = d.steer * sp.meander * m * g_tangential_ * kr;
     double damping = 0;
     if (wind_active_) {
-      const Vec2 u = wind_velocity_m_s(params_.wind, maps_.flow, params_.pane.width_m,
-                                       params_.pane.height_m, d.x_m, d.y_m, frame_time);
+      Vec2 u = wind_velocity_m_s(params_.wind, maps_.flow, params_.pane.width_m,
+                                 params_.pane.height_m, d.x_m, d.y_m, frame_time);
+      u.x += air_pane_x_m_s_;
+      u.y += air_pane_y_m_s_;
       const double drag =
           drag_damping_kg_s(cap_frontal_area_m2(a, p.mean_rad), params_.wind.drag_coefficient,
                             {u.x - d.vx_m_s, u.y - d.vy_m_s});
@@ -175,6 +203,11 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
     const double retention = kFurmidgeK * w * kWaterSurfaceTension_N_m * p.cos_difference;
     if (!d.moving && starts_sliding(std::sqrt(force.x * force.x + force.y * force.y), retention)) {
       d.moving = true;
+    }
+    if (d.moving && d.steer_tan != 0) {  // meander: turn the drive by the heading's angle
+      const Vec2 drive = force;
+      force.x -= d.steer_tan * drive.y;
+      force.y += d.steer_tan * drive.x;
     }
     if (d.moving) {
       const FrictionStep step = implicit_friction_step(
@@ -229,35 +262,78 @@ void Simulation::settle(std::size_t i) {
     }
     active_[i] = 1;
   }
-  if (flags & kMoved) active_[i] = 1;
+  if ((flags & kMoved) || condense_per_drop_m3_ > 0) active_[i] = 1;  // moved or grew
+  shed(i);
+}
+
+// Pearls, the art-direction split and the meander's next heading of running drop i (only a
+// running drop ever sheds water, and only behind it).
+void Simulation::shed(std::size_t i) {
+  Droplet& d = state_.drops[i];
   if (!d.moving || !on_pane(d.x_m, d.y_m)) {
     d.bead_travel_m = 0;
-  } else {
-    const SurfaceProps& p = field_.at(d.x_m, d.y_m);
-    const double speed = std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s);
-    if (speed > p.bead_speed_m_s) {
-      d.bead_travel_m += speed * dt_;
-      const double spacing = 2.0 * radius_[i];
-      const double frac = params_.surface.bead_fraction;
-      while (d.bead_travel_m >= spacing && frac > 0 &&
-             d.volume_m3 * frac >= params_.retire.min_volume_m3) {
-        spawned_.push_back(shed_bead(d, frac, p.cap_k, state_.next_id++));
-        d.bead_travel_m -= spacing;
-        radius_[i] = std::cbrt(p.cap_k * d.volume_m3);
-      }
-    } else {
-      d.bead_travel_m = 0;
-    }
+    d.steer_travel_m = -1;
+    d.steer_tan = 0;
+    return;
   }
-  if (flags & kMoved) radius_[i] = base_radius_m(d);
-  if (radius_[i] > max_radius_m_) {  // Algorithm 4
-    const std::uint64_t id = state_.next_id++;
-    core::Rng rng({params_.seed, state_.frame, 0, id, core::RngPurpose::Split});
-    spawned_.push_back(
-        split_in_two(d, field_.at(d.x_m, d.y_m).cap_k, id, rng.uniform(0.0, 2.0 * kPi)));
+  const SurfaceProps& p = field_.at(d.x_m, d.y_m);
+  const double speed = std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s);
+  if (speed > p.pearl_speed_m_s) {
+    d.bead_travel_m += speed * dt_;
+    const double spacing = 2.0 * radius_[i];
+    const double frac = params_.surface.bead_fraction;
+    while (d.bead_travel_m >= spacing && frac > 0 &&
+           d.volume_m3 * frac >= params_.retire.min_volume_m3) {
+      spawned_.push_back(shed_bead(d, frac, p.cap_k, state_.next_id++));
+      d.bead_travel_m -= spacing;
+      radius_[i] = std::cbrt(p.cap_k * d.volume_m3);
+    }
+  } else {
+    d.bead_travel_m = 0;
+  }
+  radius_[i] = base_radius_m(d);
+  if (max_radius_m_ > 0 && radius_[i] > max_radius_m_ && speed > 0) {  // Algorithm 4
+    spawned_.push_back(split_in_two(d, p.cap_k, state_.next_id++));
     radius_[i] = base_radius_m(d);
     active_[i] = 1;
   }
+  if (d.steer_travel_m >= 0) d.steer_travel_m += speed * dt_;
+  if (d.steer_travel_m < 0 || d.steer_travel_m >= 2.0 * radius_[i]) {
+    decide_heading(d, radius_[i]);
+    d.steer_travel_m = 0;
+  }
+}
+
+// Algorithm 2 over a fan of headings around the direction of motion, read one contact
+// diameter ahead (meander.h).
+void Simulation::decide_heading(Droplet& d, double radius_m) {
+  const double speed = std::hypot(d.vx_m_s, d.vy_m_s);
+  if (!(speed > 0) || max_steer_rad_ <= 0) {
+    d.steer_tan = 0;
+    return;
+  }
+  const double ux = d.vx_m_s / speed, uy = d.vy_m_s / speed;
+  core::Rng rng({params_.seed, state_.frame + 1, static_cast<std::uint32_t>(substep_), d.id,
+                 core::RngPurpose::Meander});
+  const auto offsets = meander_offsets_rad(max_steer_rad_, rng.uniform(-0.5, 0.5));
+  MeanderFan fan;
+  const double reach = 2.0 * radius_m;
+  bool uniform = true;
+  for (int k = 0; k < kMeanderHeadings; ++k) {
+    const double c = std::cos(offsets[k]), s = std::sin(offsets[k]);
+    const double px = d.x_m + reach * (ux * c - uy * s), py = d.y_m + reach * (ux * s + uy * c);
+    MeanderProbe& probe = fan[k];
+    probe.offset_rad = offsets[k];
+    probe.exists = on_pane(px, py);
+    if (probe.exists) {
+      probe.film_m = grid_.film_m[grid_.index(grid_.col_of(px), grid_.row_of(py))];
+      probe.affinity = field_.affinity_smooth(px, py);
+    }
+    uniform = uniform && probe.exists && probe.film_m == fan[0].film_m &&
+              probe.affinity == fan[0].affinity;
+  }
+  // nothing to choose between (uniform dry glass): straight on
+  d.steer_tan = uniform ? 0.0 : std::tan(offsets[choose_heading(fan, tilt_rad_, max_steer_rad_)]);
 }
 
 void Simulation::cross_cells(std::size_t i) {
@@ -281,17 +357,6 @@ void Simulation::cross_cells(std::size_t i) {
     const double taken = share * grid_.film_m[c];
     grid_.film_m[c] -= taken;
     d.volume_m3 += taken * grid_.cell_area_m2();
-    MeanderCells below;
-    for (int k = -1; k <= 1; ++k) {
-      const int ni = ci + k, nj = cj - 1;
-      const bool exists = grid_.contains(ni, nj);
-      below.exists[k + 1] = exists;
-      if (exists) {
-        below.film_m[k + 1] = grid_.film_m[grid_.index(ni, nj)];
-        below.affinity[k + 1] = grid_.affinity[grid_.index(ni, nj)];
-      }
-    }
-    d.steer = choose_meander(below, tilt_rad_);
     d.cell = static_cast<std::int32_t>(c);
   });
   if (!on_pane(d.x_m, d.y_m) && d.volume_m3 > 0) {

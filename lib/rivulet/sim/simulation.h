@@ -69,8 +69,11 @@ class Simulation {
   void advance_to(std::int64_t frame);
 
   FrameStats stats() const;
-  /// Base radius (m) the drop has where it is.
+  /// Base radius (m) the drop has where it is (a cap, flattened into a puddle when large).
   double base_radius_m(const Droplet& d) const;
+  /// Puddle height (m) of glass of contact angle theta on this pane (0: the pane does not press
+  /// water onto itself, tilt >= 90 deg).
+  double puddle_height_m(double contact_angle_rad) const;
 
   /// Replaces the state (from a checkpoint); throws ValueError if its grid does not match.
   void restore(SimState state);
@@ -78,11 +81,17 @@ class Simulation {
  private:
   void emit_initial();
   void emit(double frame_time);
+  void emit_rain(double frame_time);
+  void emit_condensation();
   void add_drop(double x, double y, double volume_m3, double vx, double vy);
+  void add_raindrop(double x, double y, double diameter_m, std::uint64_t index);
   void substep(std::int64_t frame, int s);
   void update_drops(std::size_t begin, std::size_t end, double frame_time);
   void cross_cells(std::size_t i);
   void deposit(Droplet& d, std::size_t cell);
+  void shed(std::size_t i);
+  void decide_heading(Droplet& d, double radius_m);
+  double radius_of(double volume_m3, const SurfaceProps& p) const;
   void settle(std::size_t i);
   void merge_and_compact();
   void evaporate_film(double dt);
@@ -100,6 +109,11 @@ class Simulation {
 
   double dt_ = 0;
   double g_tangential_ = 0, tilt_rad_ = 0, evap_drive_ = 0, max_radius_m_ = 0;
+  double puddle_scale_m_ = 0;  ///< puddle height over sin(theta/2); 0: none
+  double max_steer_rad_ = 0;   ///< meander fan half-width, atan(surface.meander)
+  double air_pane_x_m_s_ = 0, air_pane_y_m_s_ = 0;  ///< wind.air_m_s on the pane, in-pane
+  double condense_per_drop_m3_ = 0;                 ///< this substep's condensation per drop
+  int substep_ = 0;
   bool wind_active_ = false;
   std::int64_t preroll_frames_ = 0;
 

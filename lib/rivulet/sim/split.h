@@ -1,9 +1,10 @@
 /// @file split.h
-/// @brief Splitting and beading, how trails bead up (thesis 13.3, 13.5, Algorithm 4):
-/// a drop whose base radius reaches its max radius splits into two halves, the new one placed
-/// just behind it; a drop sliding faster than its receding line can follow (the Cox-Voinov
-/// instability, Ca > theta_r^3 / 90) sheds a small bead behind it every contact diameter
-/// travelled.
+/// @brief Splitting and pearling, how running drops shed water (thesis 13.3, 13.5, Algorithm 4;
+/// Podgorski, Flesselles & Limat 2001): only a running drop ever splits. Past the art-direction
+/// cap surface.max_radius_mm it parts into two halves along its path (the rear half where it
+/// was, the front half on ahead, the way the force that moves it points); past the pearling
+/// onset (pearling.h) it sheds a small pearl behind it, on its path, every contact diameter
+/// travelled. Nothing is placed behind a drop where its water has not been.
 #pragma once
 
 #include <cstdint>
@@ -12,15 +13,16 @@
 
 namespace rivulet::sim {
 
-/// Unit vector pointing behind the drop: against its velocity, or at `rest_angle_rad` from +x
-/// when it is at rest.
-void behind_direction(const Droplet& d, double rest_angle_rad, double& ux, double& uy);
+/// Unit vector pointing behind the drop, against its velocity; false (and (0, 0)) at rest.
+bool behind_direction(const Droplet& d, double& ux, double& uy);
 
-/// Algorithm 4: halves d and returns the other half (id `new_id`), centred 1.05 (a + a)
-/// behind d, where a = cbrt(cap_k V / 2) is the halves' base radius.
-Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id, double rest_angle_rad);
+/// Algorithm 4 along the path: halves a running d and returns the rear half (id `new_id`) at
+/// d's centre; d, the front half, moves 2.1 a ahead along its velocity (a = cbrt(cap_k V / 2),
+/// the halves' base radius, so they do not touch).
+Droplet split_in_two(Droplet& d, double cap_k, std::uint64_t new_id);
 
-/// Takes `fraction` of d's volume as a resting bead (id `new_id`) placed just behind d.
+/// Takes `fraction` of a running d's volume as a resting pearl (id `new_id`) placed just
+/// behind d.
 Droplet shed_bead(Droplet& d, double fraction, double cap_k, std::uint64_t new_id);
 
 }  // namespace rivulet::sim

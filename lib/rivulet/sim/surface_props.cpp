@@ -7,6 +7,7 @@
 #include "rivulet/core/rng.h"
 #include "rivulet/sim/constants.h"
 #include "rivulet/sim/evaporation.h"
+#include "rivulet/sim/pearling.h"
 
 namespace rivulet::sim {
 
@@ -28,9 +29,10 @@ SurfaceProps surface_props(const SurfaceParams& s, double affinity) {
   p.sin_mean = std::sin(p.mean_rad);
   const double t = std::tan(0.5 * p.mean_rad);
   p.cap_k = 6.0 / (kPi * t * (3.0 + t * t));
+  p.tan_half = t;
+  p.sin_half = std::sin(0.5 * p.mean_rad);
   p.evap_shape = hu_larson_shape(p.mean_rad);
-  const double r = p.receding_rad;
-  p.bead_speed_m_s = kWaterSurfaceTension_N_m / kWaterViscosity_Pa_s * r * r * r / 90.0;
+  p.pearl_speed_m_s = pearling_speed_m_s(p.receding_rad);
   return p;
 }
 
@@ -91,6 +93,22 @@ SurfaceField::SurfaceField(const SimParams& params, const Map2D& map_in, const S
       props_[static_cast<std::size_t>(j) * cols_ + i] = surface_props(s, affinity);
     }
   }
+}
+
+double SurfaceField::affinity_smooth(double x_m, double y_m) const {
+  const double u = std::clamp(x_m * inv_texel_w_ - 0.5, 0.0, cols_ - 1.0);
+  const double v = std::clamp(y_m * inv_texel_h_ - 0.5, 0.0, rows_ - 1.0);
+  const int i0 = std::min(static_cast<int>(u), cols_ - 1),
+            j0 = std::min(static_cast<int>(v), rows_ - 1);
+  const int i1 = std::min(i0 + 1, cols_ - 1), j1 = std::min(j0 + 1, rows_ - 1);
+  const double fu = u - i0, fv = v - j0;
+  const auto aff = [&](int i, int j) {
+    return props_[static_cast<std::size_t>(j) * cols_ + i].affinity;
+  };
+  // a + t (b - a) is exactly a when b == a: uniform glass reads the same everywhere
+  const double bottom = aff(i0, j0) + fu * (aff(i1, j0) - aff(i0, j0));
+  const double top = aff(i0, j1) + fu * (aff(i1, j1) - aff(i0, j1));
+  return bottom + fv * (top - bottom);
 }
 
 void SurfaceField::fill_grid_affinity(SurfaceGrid& grid) const {

@@ -25,9 +25,11 @@ struct SurfaceProps {
   double advancing_rad = 0, receding_rad = 0, mean_rad = 0;
   double cos_difference = 0;  ///< cos(theta_r) - cos(theta_a), for Furmidge's retention
   double sin_mean = 0;
-  double cap_k = 0;           ///< base radius a = cbrt(cap_k V) at the mean angle
-  double evap_shape = 0;      ///< Hu & Larson's 0.27 theta^2 + 1.30 at the mean angle
-  double bead_speed_m_s = 0;  ///< receding-line instability speed (Cox-Voinov, Ca = theta_r^3/90)
+  double cap_k = 0;            ///< base radius a = cbrt(cap_k V) at the mean angle
+  double tan_half = 0;         ///< tan(theta/2) at the mean angle (cap height h = a tan_half)
+  double sin_half = 0;         ///< sin(theta/2) at the mean angle (puddle height, puddle.h)
+  double evap_shape = 0;       ///< Hu & Larson's 0.27 theta^2 + 1.30 at the mean angle
+  double pearl_speed_m_s = 0;  ///< pearling onset (pearling.h: Ca_p = 2 theta_r^3 / 90)
 };
 
 /// Properties for a given affinity.
@@ -52,6 +54,9 @@ class SurfaceField {
     j = j < 0 ? 0 : (j >= rows_ ? rows_ - 1 : j);
     return props_[static_cast<std::size_t>(j) * cols_ + i];
   }
+  /// Affinity interpolated bilinearly between texel centres (what a drop sees ahead of it: no
+  /// steps at texel edges, equal everywhere on uniform glass).
+  double affinity_smooth(double x_m, double y_m) const;
   /// Mean affinity of the texels whose centres lie in each grid cell (fills grid.affinity).
   void fill_grid_affinity(SurfaceGrid& grid) const;
   int cols() const { return cols_; }
