@@ -17,6 +17,10 @@ TEST(BreathFigure, SharesByHand) {
   EXPECT_NEAR(s.nuclei_m3, 0.2 * 5e-8, 1e-22);
   EXPECT_NEAR(s.per_drop_m3, 0.8 * 5e-8 / 4, 1e-22);
   EXPECT_NEAR(condensation_split(1e-6, 0.5, 0.1, 0, 0.2).nuclei_m3, 5e-8, 1e-22);
+  const CondensationSplit f = condensation_split(1e-6, 0.5, 0.1, 4, 0.2, 0.5);
+  EXPECT_NEAR(f.fog_m3, 2.5e-8, 1e-22);
+  EXPECT_NEAR(f.nuclei_m3, 1e-8, 1e-22);
+  EXPECT_NEAR(f.per_drop_m3, 0.3 * 5e-8 / 4, 1e-22);
 }
 
 SimParams fog(double q_mm_h, double nucleation) {

@@ -47,6 +47,27 @@ TEST(SimConfig, IssueExampleInSIUnits) {
   EXPECT_NEAR(p.drops[0].volume_m3, 5e-9, 1e-22);
 }
 
+TEST(SimConfig, WeatherKeysInTheCameraFrame) {
+  const SimParams p = params_of(
+      "pane: { tilt_deg: 30, drops_side: near, velocity_m_s: [0, -17.3, 10] }\n"
+      "wind: { air_m_s: [1, 0, 2.5], boundary_factor: 0.4 }\n"
+      "rain: { splash: false, condensation_nucleation: 0.05 }\n");
+  EXPECT_EQ(p.pane.velocity_m_s, (std::array<double, 3>{0, -17.3, 10}));
+  EXPECT_EQ(p.wind.air_m_s, (std::array<double, 3>{1, 0, 2.5}));
+  EXPECT_EQ(p.wind.boundary_factor, 0.4);
+  EXPECT_FALSE(p.rain.splash);
+  EXPECT_EQ(p.rain.condensation_nucleation, 0.05);
+  const SimParams d = params_of("seed: 1\n");
+  EXPECT_EQ(d.wind.air_m_s, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_TRUE(d.rain.splash);
+  EXPECT_EQ(d.surface.max_radius_m, 0.0);  // no art-direction cap unless asked for
+  EXPECT_THAT(error_of("wind: { air_m_s: [1, 2] }\n"),
+              testing::HasSubstr("wind.air_m_s: expected [x, y, z], got"));
+  EXPECT_THAT(error_of("pane:\n  velocity_m_s: [0, 0, 900]\n"), testing::HasSubstr(":2:"));
+  EXPECT_THAT(error_of("pane:\n  velocity_m_s: [0, 0, 900]\n"),
+              testing::HasSubstr("pane.velocity_m_s[2] = 900 is out of range [-200, 200]"));
+}
+
 TEST(SimConfig, GridOverridesCellSize) {
   const SimParams p = params_of("surface: { grid: [10, 12] }\n");
   EXPECT_EQ(p.surface.grid_cols, 10);

@@ -7,6 +7,9 @@
 /// volume-weighted centre, uncovering glass where new drops nucleate: the pattern becomes
 /// self-similar, the water per area (~ coverage x R) grows as q t, so the mean radius grows as
 /// t and the coverage saturates (about 55 % for 90 degree drops, more for flatter ones).
+/// Breath figures start from micrometre drops by the million; a share of the water may stand for
+/// those unresolved drops as film (the fog the compositor draws from wetness), which running
+/// drops sweep up like any film.
 #pragma once
 
 #include <cstddef>
@@ -17,11 +20,13 @@ namespace rivulet::sim {
 struct CondensationSplit {
   double per_drop_m3 = 0;  ///< added to each of the drops on the glass
   double nuclei_m3 = 0;    ///< put down as new nuclei at random places
+  double fog_m3 = 0;       ///< spread evenly as film: the drops too small to simulate
 };
 
-/// Splits the water condensing on `area` over dt (q in m/s) between the growth of `n_drops`
-/// drops (their A / N shares) and new nuclei (`nucleation` of it, all of it with no drops).
+/// Splits the water condensing on `area` over dt (q in m/s) between fog (`fog` of it), new
+/// nuclei (`nucleation` of it) and the growth of `n_drops` drops (the rest, in A / N shares;
+/// with no drops it nucleates).
 CondensationSplit condensation_split(double q_m_s, double area_m2, double dt_s, std::size_t n_drops,
-                                     double nucleation);
+                                     double nucleation, double fog = 0);
 
 }  // namespace rivulet::sim

@@ -126,8 +126,14 @@ void Simulation::emit_condensation() {
   const double w = params_.pane.width_m, h = params_.pane.height_m;
   const CondensationSplit split =
       condensation_split(r.condensation_mm_h * kMmPerHourToMPerS, w * h, dt_, state_.drops.size(),
-                         r.condensation_nucleation);
+                         r.condensation_nucleation, r.condensation_fog);
   condense_per_drop_m3_ = split.per_drop_m3;
+  if (split.fog_m3 > 0) {
+    const double film_m = split.fog_m3 / (w * h);
+    for (double& f : grid_.film_m) f += film_m;
+    state_.budget.emitted_m3 +=
+        film_m * grid_.cell_area_m2() * static_cast<double>(grid_.film_m.size());
+  }
   state_.condensation_owed_m3 += split.nuclei_m3;
   while (state_.condensation_owed_m3 >= r.condensation_volume_m3) {
     state_.condensation_owed_m3 -= r.condensation_volume_m3;

@@ -72,6 +72,7 @@ struct RainParams {
   double condensation_mm_h = 0.0;           ///< water condensing on the glass, as tiny static drops
   double condensation_volume_m3 = 0.02e-9;  ///< volume of a condensation nucleus
   double condensation_nucleation = 0.2;     ///< share of the condensing water that nucleates
+  double condensation_fog = 0.0;            ///< share laid down as film (unresolved drops)
   bool splash = true;                       ///< impacts above Mundo's K = 57.7 splash
 };
 

@@ -46,6 +46,8 @@ void add_weather_keys(core::Schema& s) {
   s.boolean("rain.splash", true, "impacts above Mundo's K = 57.7 splash into satellites");
   s.number("rain.condensation_nucleation", 0.2, 0, 1,
            "share of the condensing water that nucleates new drops (the rest grows drops)");
+  s.number("rain.condensation_fog", 0, 0, 1,
+           "share of the condensing water laid down as film: fog of drops too small to simulate");
 }
 
 void read_weather_keys(const core::ResolvedConfig& c, SimParams& p) {
@@ -54,6 +56,7 @@ void read_weather_keys(const core::ResolvedConfig& c, SimParams& p) {
   p.wind.boundary_factor = c.number("wind.boundary_factor");
   p.rain.splash = c.boolean("rain.splash");
   p.rain.condensation_nucleation = c.number("rain.condensation_nucleation");
+  p.rain.condensation_fog = c.number("rain.condensation_fog");
 }
 
 }  // namespace
