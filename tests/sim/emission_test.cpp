@@ -72,15 +72,21 @@ TEST(Emission, AScatterStaysOnThePaneAndInTheVolumeRange) {
 }
 
 TEST(Emission, CondensationVolumeIsRateTimesAreaTimesTime) {
-  SimParams p = still_pane(0.1, 0.1);
-  p.rain.condensation_mm_h = 0.9;
-  p.rain.condensation_volume_m3 = 0.01e-9;
-  Simulation sim(p);
-  for (int f = 0; f < 12; ++f) sim.step_frame();
-  // 0.9 mm/h on 0.01 m^2 for 12 / 24 s: 0.9e-3 / 3600 * 0.01 * 0.5 = 1.25e-9 m^3, so 125 drops
-  // of 0.01 uL (give or take the one still owed by rounding).
-  EXPECT_NEAR(static_cast<double>(sim.budget().emitted_count), 125.0, 1.0);
-  EXPECT_NEAR(sim.budget().emitted_m3, 1.25e-9, 0.011e-9);
+  // 0.9 mm/h on 0.01 m^2 for 12 / 24 s: 0.9e-3 / 3600 * 0.01 * 0.5 = 1.25e-9 m^3, whatever share
+  // of it nucleates; all of it nucleating makes 125 drops of 0.01 uL (give or take the one still
+  // owed by rounding).
+  for (const double nucleation : {1.0, 0.2}) {
+    SimParams p = still_pane(0.1, 0.1);
+    p.rain.condensation_mm_h = 0.9;
+    p.rain.condensation_volume_m3 = 0.01e-9;
+    p.rain.condensation_nucleation = nucleation;
+    Simulation sim(p);
+    for (int f = 0; f < 12; ++f) sim.step_frame();
+    if (nucleation == 1.0) {
+      EXPECT_NEAR(static_cast<double>(sim.budget().emitted_count), 125.0, 1.0);
+    }
+    EXPECT_NEAR(sim.budget().emitted_m3, 1.25e-9, 0.011e-9) << "nucleation " << nucleation;
+  }
 }
 
 TEST(Emission, RainVolumeIsRateTimesAreaTimesTimeLessOneDrop) {

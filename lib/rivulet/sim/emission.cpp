@@ -127,7 +127,7 @@ void Simulation::emit_condensation() {
   const CondensationSplit split =
       condensation_split(r.condensation_mm_h * kMmPerHourToMPerS, w * h, dt_, state_.drops.size(),
                          r.condensation_nucleation, r.condensation_fog);
-  condense_per_drop_m3_ = split.per_drop_m3;
+  const double growth_m3 = split.per_drop_m3 * static_cast<double>(state_.drops.size());
   if (split.fog_m3 > 0) {
     const double film_m = split.fog_m3 / (w * h);
     for (double& f : grid_.film_m) f += film_m;
@@ -140,6 +140,10 @@ void Simulation::emit_condensation() {
     core::Rng pos({params_.seed, 0, 0, state_.condensation_index++, core::RngPurpose::User});
     add_drop(pos.uniform(0.0, w), pos.uniform(0.0, h), r.condensation_volume_m3, 0, 0);
   }
+  // The growth share goes to every drop now on the glass, new nuclei included, so that what
+  // condenses in a step is exactly rate x area x dt.
+  if (!state_.drops.empty())
+    condense_per_drop_m3_ = growth_m3 / static_cast<double>(state_.drops.size());
 }
 
 }  // namespace rivulet::sim
