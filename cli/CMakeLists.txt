@@ -1,5 +1,7 @@
-# The `rivulet` executable: main.cpp plus one file per command.
-file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+# The `rivulet` executable: main.cpp plus one file per command; farm/ holds what `rivulet farm`
+# needs besides its command file.
+file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/farm/*.cpp")
 add_executable(rivulet ${sources})
 target_include_directories(rivulet PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(rivulet PRIVATE rivulet::comp CLI11::CLI11 rivulet::warnings)

@@ -37,6 +37,7 @@ struct SimOptions {
   std::string points;
   std::string checkpoint;
   int checkpoint_every = 1;
+  std::string checkpoint_frames;  ///< --checkpoint-frames LIST: only after these frames
   std::string resume;
   SimOutputOptions outputs;  ///< --aov, --vdb, ... (cli/sim_outputs.h)
 };
@@ -178,6 +179,8 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   if (!o.checkpoint.empty()) {
     checkpoint = output_pattern("--checkpoint", o.checkpoint, frames.size());
   }
+  std::vector<int> checkpoint_frames;
+  if (!o.checkpoint_frames.empty()) checkpoint_frames = core::parse_frame_list(o.checkpoint_frames);
   if (o.checkpoint_every < 1) {
     throw UsageError(fmt::format("--checkpoint-every {} must be at least 1", o.checkpoint_every));
   }
@@ -245,7 +248,11 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
       if (points) core::write_file_atomically(points->expand(frame), points_csv(sim));
       outputs.write_frame(sim, frame);
       const bool last = k + 1 == frames.size();
-      if (checkpoint && (last || frame % o.checkpoint_every == 0)) {
+      const bool wanted =
+          checkpoint_frames.empty()
+              ? last || frame % o.checkpoint_every == 0
+              : std::count(checkpoint_frames.begin(), checkpoint_frames.end(), frame) > 0;
+      if (checkpoint && wanted) {
         sim::write_checkpoint(checkpoint->expand(frame), sim.snapshot(), hash);
       }
     });
@@ -273,6 +280,8 @@ void setup_sim(CLI::App& app, CommonOptions& common) {
                   "Checkpoint pattern, e.g. state.####.ckpt (after every frame, or every N)");
   cmd->add_option("--checkpoint-every", options->checkpoint_every,
                   "Write a checkpoint every N frames (and after the last)");
+  cmd->add_option("--checkpoint-frames", options->checkpoint_frames,
+                  "Write checkpoints after these frames only (a frame list, e.g. 8,16,24)");
   cmd->add_option("--resume", options->resume, "Continue from a checkpoint file");
   add_sim_output_options(*cmd, options->outputs);
   cmd->callback([options, &common] { run_sim(*options, common); });

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openexr libopenvdb-tools python3-openvdb python3-openimageio
   ffmpeg fonts-dejavu-core clang-format ccache
+  slurm-wlm munge
 )
 
 missing=()
