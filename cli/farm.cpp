@@ -227,8 +227,10 @@ void run_resume(const FarmOptions& o, const CommonOptions& common) {
     return;
   }
   if (!common.quiet) {
-    for (const auto& [stage, indices] : redo) {
-      fmt::print("rivulet farm: rerunning {} task(s) {}\n", stage, farm::array_list(indices));
+    for (const farm::Stage& stage : m.stages) {
+      if (!redo.count(stage.name)) continue;
+      fmt::print("rivulet farm: rerunning {} task(s) {}\n", stage.name,
+                 farm::array_list(redo[stage.name]));
     }
   }
   dispatch(m, redo, slurm ? "slurm" : "local", o, common, summary);

@@ -2,6 +2,7 @@
 #include "cli/farm/slurm.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@ namespace rivulet::cli::farm {
 namespace {
 
 constexpr const char* kClientTimeout_s = "60";
+constexpr const char* kDefaultSlurmConf = "/etc/slurm/slurm.conf";
 
 Captured client(std::vector<std::string> argv) {
   argv.insert(argv.begin(), {"timeout", kClientTimeout_s});
@@ -27,7 +29,8 @@ std::string trimmed(std::string s) {
 
 std::string slurm_conf_text() {
   const char* conf = std::getenv("SLURM_CONF");
-  return conf ? fmt::format("SLURM_CONF={}", conf) : "SLURM_CONF unset, so /etc/slurm/slurm.conf";
+  return conf ? fmt::format("SLURM_CONF={}", conf)
+              : fmt::format("SLURM_CONF unset, so {}", kDefaultSlurmConf);
 }
 
 }  // namespace
@@ -41,6 +44,15 @@ void check_slurm_reachable() {
     throw UsageError(
         "--scheduler slurm: sbatch is not on PATH (install Slurm's clients, Debian's "
         "slurm-client, or use --scheduler local)");
+  }
+  // A client without a config file retries for a minute before it says so.
+  const char* conf = std::getenv("SLURM_CONF");
+  const std::string conf_path = conf ? conf : kDefaultSlurmConf;
+  if (!std::filesystem::is_regular_file(conf_path)) {
+    throw UsageError(fmt::format(
+        "--scheduler slurm: no reachable Slurm: {} does not exist ({}); set SLURM_CONF to the "
+        "cluster's slurm.conf, or use --scheduler local",
+        conf_path, conf ? "SLURM_CONF" : "SLURM_CONF is unset, and this is Slurm's default"));
   }
   const Captured ping = client({"scontrol", "ping"});
   if (ping.status != 0 || ping.out.find(" is UP") == std::string::npos) {

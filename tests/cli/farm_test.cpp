@@ -30,7 +30,7 @@ struct ShotSpec {
   int plate_frames = 48;
   int chunk = 8;
   std::string resolution = "640x360";
-  std::string extra;  ///< more YAML lines
+  std::string review = "{ display: sRGB - Display, view: ACES 1.0 - SDR Video, movie: false }";
 };
 
 std::string shot_yaml(const ShotSpec& s) {
@@ -40,9 +40,9 @@ std::string shot_yaml(const ShotSpec& s) {
       "outputs: {{ folder: render, resolution: {}, voxel_mm: 0.5 }}\n"
       "plate: {{ path: plate/plate.####.exr, colorspace: ACEScg }}\n"
       "comp: {{ mode: refract, trails: 6 }}\n"
-      "review: {{ display: sRGB - Display, view: ACES 1.0 - SDR Video, movie: false }}\n"
-      "farm: {{ chunk: {} }}\n{}",
-      s.frames, s.resolution, s.chunk, s.extra);
+      "review: {}\n"
+      "farm: {{ chunk: {} }}\n",
+      s.frames, s.resolution, s.review, s.chunk);
 }
 
 /// Writes sim.yaml, shot.yaml and a checker plate (oiiotool; its # is four digits).
@@ -88,7 +88,7 @@ TEST(Farm, PlanPrintsTheGraphAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir.path() / "job"));
   EXPECT_NE(r.output.find("2. outputs: 3 tasks, after sim (afterok)"), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("outputs.2     frames 17-20"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("outputs.2    frames 17-20"), std::string::npos) << r.output;
   const nlohmann::json m = nlohmann::json::parse(read_text(dir.path() / "plan.json"));
   ASSERT_EQ(m["stages"].size(), 4u);
   const std::vector<std::string> names = {"sim", "outputs", "comp", "review"};
@@ -115,15 +115,12 @@ TEST(Farm, ABadShotKeyIsNamedWithFileLineAndColumn) {
   TempDir dir("farm-badkey");
   ShotSpec spec;
   spec.frames = spec.plate_frames = 2;
-  spec.extra = "review:\n  contact_sheets: false\n";
+  spec.review = "{ display: sRGB - Display, contact_sheets: false }";
   ASSERT_EQ(run_shell(setup_script(spec), dir.path()).status, 0);
-  // The YAML has review twice; the loader reports the first problem it meets. Use a clean file.
-  const ShellResult r = run_shell(
-      "sed -i '/^review: {/d' shot.yaml\n"
-      "rivulet farm submit shot.yaml --scheduler local --job-dir job",
-      dir.path());
+  const ShellResult r =
+      run_shell("rivulet farm submit shot.yaml --scheduler local --job-dir job", dir.path());
   EXPECT_NE(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("shot.yaml:8:3: unknown key 'review.contact_sheets'; did you mean "
+  EXPECT_NE(r.output.find("shot.yaml:6:36: unknown key 'review.contact_sheets'; did you mean "
                           "'review.contact_sheet'?"),
             std::string::npos)
       << r.output;
@@ -141,7 +138,7 @@ TEST(Farm, APlateThatDoesNotCoverTheFramesIsRefused) {
   const ShellResult r =
       run_shell("rivulet farm submit shot.yaml --scheduler local --job-dir job", dir.path());
   EXPECT_NE(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("shot.yaml:4:17: plate.path '" +
+  EXPECT_NE(r.output.find("shot.yaml:4:16: plate.path '" +
                           (dir.path() / "plate/plate.####.exr").string() +
                           "' does not cover the shot's frames 1-12: 2 of them missing (first "
                           "11); frames on disk: 1-10"),
@@ -163,8 +160,8 @@ TEST(Farm, NoReachableSlurmIsAnErrorNamingSlurmConfAndSbatch) {
         "--job-dir job",
         dir.path());
     EXPECT_NE(r.status, 0) << r.output;
-    EXPECT_NE(r.output.find("--scheduler slurm: no reachable Slurm controller "
-                            "(SLURM_CONF=/nonexistent/slurm.conf)"),
+    EXPECT_NE(r.output.find("--scheduler slurm: no reachable Slurm: /nonexistent/slurm.conf "
+                            "does not exist (SLURM_CONF); set SLURM_CONF"),
               std::string::npos)
         << r.output;
     EXPECT_FALSE(fs::exists(dir.path() / "job"));
@@ -177,11 +174,10 @@ TEST(Farm, NoReachableSlurmIsAnErrorNamingSlurmConfAndSbatch) {
       "ln -sf \"$(command -v $t)\" bin/$t; done\n";
   const ShellResult r = run_shell(
       bins + "PATH=\"$PWD/bin:" + rivulet_bin_dir() +
-          "\" rivulet farm submit shot.yaml --scheduler slurm --job-dir job; echo status=$?\n" +
+          "\" rivulet farm submit shot.yaml --scheduler slurm --job-dir job || echo status=$?\n" +
           "PATH=\"$PWD/bin:" + rivulet_bin_dir() +
           "\" rivulet farm submit shot.yaml --set review.enabled=false --job-dir job2\n",
       dir.path());
-  (void)path;
   EXPECT_NE(r.output.find("--scheduler slurm: sbatch is not on PATH"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("status=1"), std::string::npos) << r.output;
