@@ -31,6 +31,16 @@ commands=$("$bin" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]
     echo '```text'
     "$bin" "$c" --help
     echo '```'
+    # A command with subcommands of its own (farm): each one's help too.
+    subs=$("$bin" "$c" --help | awk '/^Subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }')
+    for s in $subs; do
+      echo
+      echo "### rivulet $c $s"
+      echo
+      echo '```text'
+      "$bin" "$c" "$s" --help
+      echo '```'
+    done
   done
 } > "$out.tmp.$$"
 mv "$out.tmp.$$" "$out"
