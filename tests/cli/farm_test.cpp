@@ -283,8 +283,8 @@ TEST(FarmLong, SlurmMatchesOneMachineAndResumesACancelledTask) {
       dir.path());
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string before = r.output.substr(0, r.output.find("--- status after the resume"));
-  EXPECT_NE(before.find("outputs.2     cancelled"), std::string::npos) << r.output;
-  EXPECT_NE(before.find("comp.0        not run"), std::string::npos) << r.output;
+  EXPECT_NE(before.find("outputs.2    cancelled"), std::string::npos) << r.output;
+  EXPECT_NE(before.find("comp.0       not run"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("rivulet farm: rerunning outputs task(s) 2"), std::string::npos)
       << r.output;
   const std::string after = r.output.substr(r.output.find("--- status after the resume"));
