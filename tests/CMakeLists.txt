@@ -39,3 +39,6 @@ rivulet_test_module(cli rivulet::core)
 if(TARGET rivulet_cli_tests)
   add_dependencies(rivulet_cli_tests rivulet)
 endif()
+# The plugins' tests: the Python module (pytest) and the Blender add-on (headless Blender).
+add_subdirectory(python)
+add_subdirectory(plugins/blender)
