@@ -30,6 +30,7 @@ add_custom_command(TARGET rivulet_python POST_BUILD
   COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/rivulet.pyi"
           "${CMAKE_BINARY_DIR}/python/rivulet.pyi")
 set(RIVULET_PYTHON_DIR "${CMAKE_BINARY_DIR}/python" CACHE INTERNAL "Folder of the built module")
+set(RIVULET_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE INTERNAL "The Python it is built for")
 
 # Installed where Debian's Python looks for packages under the install prefix:
 # <prefix>/lib/python3.X/dist-packages (both /usr and /usr/local are on its sys.path).

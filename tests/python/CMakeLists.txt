@@ -7,7 +7,7 @@ file(GLOB rivulet_pytest_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/te
 foreach(test_file ${rivulet_pytest_files})
   get_filename_component(test_name "${test_file}" NAME_WE)
   add_test(NAME python.${test_name}
-           COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
+           COMMAND "${RIVULET_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
            WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
   set_tests_properties(python.${test_name} PROPERTIES ENVIRONMENT
     "RIVULET_PYTHON_DIR=${RIVULET_PYTHON_DIR};RIVULET_BINARY=$<TARGET_FILE:rivulet>;RIVULET_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")

@@ -132,9 +132,14 @@ def check_import(pane, n):
     check(min(heights) > -voxel, f"no water below the plane's wet face (min {min(heights):.5f} m)")
     check(min(heights) < voxel, f"the water touches the plane (min {min(heights):.5f} m)")
     check(max(heights) < 0.006, f"caps are millimetres high (max {max(heights):.5f} m)")
+    # Drops stand on the pane: a cap at a side or the top may reach over its edge by its radius
+    # (< 5 mm); below the bottom edge run drops that left the pane, until their lifetime ends.
     local = [pane.matrix_world.inverted() @ v for v in verts]
-    check(all(abs(p.x) <= 0.5 + voxel / 0.3 and abs(p.y) <= 0.5 + voxel / 0.2 for p in local),
-          "the water lies within the pane")
+    side = max(abs(p.x) for p in local) * 0.3 - 0.15
+    top = max(p.y for p in local) * 0.2 - 0.1
+    check(side < 0.005 and top < 0.005,
+          f"the water lies on the pane (reaching {side:.4f} m past its sides, {top:.4f} m "
+          "past its top)")
     mat = mesh_obj.data.materials[0]
     bsdf = mat.node_tree.nodes["Principled BSDF"]
     check(abs(bsdf.inputs["IOR"].default_value - 1.333) < 1e-6 and
