@@ -101,12 +101,37 @@ def bake_and_import(pane):
     for f in (1, 12):
         check(os.path.exists(os.path.join(folder, f"aov.{f:04d}.exr")) and
               os.path.exists(os.path.join(folder, f"drops.{f:04d}.vdb")), f"frame {f} baked")
+    import rivulet  # the module backend put it on sys.path
+    config = rivulet.Config(os.path.join(folder, "config.yaml"))
+    check(abs(config["pane.tilt_deg"] - TILT_DEG) < 1e-9 and config["pane.drops_side"] == "near"
+          and abs(config["pane.width_m"] - 0.3) < 1e-9 and abs(config["pane.height_m"] - 0.2) < 1e-9,
+          "the pane reads as 0.3 x 0.2 m, tilted 60 degrees, drops on the camera's side (near)")
     stamp = os.path.getmtime(os.path.join(folder, "drops.0012.vdb"))
     check(bpy.ops.rivulet.bake() == {"FINISHED"}, "a second bake finishes")
     check(os.path.getmtime(os.path.join(folder, "drops.0012.vdb")) == stamp,
           "a rerun with the same settings reuses the cache (files untouched)")
     print(f"bake took {first_s:.1f} s", flush=True)
+    check_executable_backend(pane, folder)
     check(bpy.ops.rivulet.import_cache() == {"FINISHED"}, "import finishes")
+
+
+def check_executable_backend(pane, module_folder):
+    """The same settings baked through `rivulet sim` give the same AOVs as through the module."""
+    prefs = bpy.context.preferences.addons["rivulet_blender"].preferences
+    prefs.backend = "EXECUTABLE"
+    pane.rivulet.cache_dir = os.path.join(OUT, "executable_cache")
+    try:
+        check(bpy.ops.rivulet.bake() == {"FINISHED"}, "bake through the executable finishes")
+        import rivulet  # the module backend put it on sys.path
+        for f in (1, 12):
+            a = rivulet.read_aov(os.path.join(module_folder, f"aov.{f:04d}.exr"))
+            b = rivulet.read_aov(os.path.join(OUT, "executable_cache", f"aov.{f:04d}.exr"))
+            check(all(np.array_equal(a[c], b[c]) for c in a.channels) and
+                  a.attributes["rivulet/configHash"] == b.attributes["rivulet/configHash"],
+                  f"frame {f}: the executable's AOVs equal the module's")
+    finally:
+        prefs.backend = "AUTO"
+        pane.rivulet.cache_dir = ""
 
 
 def check_import(pane, n):
@@ -116,6 +141,9 @@ def check_import(pane, n):
     mesh_obj = bpy.data.objects[pane["rivulet_mesh"]]
     check(vol.type == "VOLUME" and vol.data.is_sequence, "a Volume object with the VDB sequence")
     vol.data.grids.load()
+    check(vol.data.grids.frame == 12 and
+          vol.data.grids.frame_filepath.endswith("drops.0012.vdb"),
+          f"scene frame 12 shows drops.0012.vdb ({vol.data.grids.frame_filepath})")
     check("droplets" in [g.name for g in vol.data.grids], "the volume has a droplets grid")
     mod = mesh_obj.modifiers[0]
     check(mod.type == "VOLUME_TO_MESH" and mod.grid_name == "droplets" and mod.threshold == 0,
