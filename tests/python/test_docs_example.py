@@ -7,7 +7,6 @@ import sys
 
 import numpy as np
 import OpenImageIO as oiio
-import pytest
 
 from conftest import PYTHON_DIR, SOURCE_DIR
 

@@ -2,7 +2,6 @@
 # Volume object with the VDB sequence (frames aligned with the scene), a water mesh made from it
 # by a Volume to Mesh modifier (grid `droplets`, threshold 0: the level set's zero crossing) on
 # the pane, a water material (transmission, IOR 1.333), and compositor nodes reading the AOVs.
-import os
 
 import bpy
 
@@ -25,7 +24,9 @@ def water_material():
     mat.use_nodes = True
     bsdf = mat.node_tree.nodes.get("Principled BSDF")
     bsdf.inputs["Base Color"].default_value = (1.0, 1.0, 1.0, 1.0)
-    bsdf.inputs["Transmission"].default_value = 1.0
+    # "Transmission" in Blender 3.x, "Transmission Weight" from 4.0 on
+    transmission = "Transmission" if "Transmission" in bsdf.inputs else "Transmission Weight"
+    bsdf.inputs[transmission].default_value = 1.0
     bsdf.inputs["Roughness"].default_value = 0.0
     bsdf.inputs["IOR"].default_value = WATER_IOR
     return mat
