@@ -12,7 +12,7 @@ if(RIVULET_BLENDER)
                    "BLENDER_USER_CONFIG=${out}/config" "BLENDER_USER_SCRIPTS=${out}/scripts"
                    "${RIVULET_BLENDER}" -b --factory-startup --python-exit-code 1
                    --python "${CMAKE_CURRENT_SOURCE_DIR}/addon_test.py" --
-                   "${RIVULET_BLENDER_ZIP}" "${out}")
+                   "${RIVULET_BLENDER_ZIP}" "${out}/work")
   set_tests_properties(plugins.blender.addon PROPERTIES LABELS long TIMEOUT 900
                        PASS_REGULAR_EXPRESSION "PASS" FAIL_REGULAR_EXPRESSION "FAIL:")
 else()

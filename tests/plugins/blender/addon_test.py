@@ -1,5 +1,6 @@
 # Headless test of the Blender add-on (docs/blender.md), run as
 #   blender -b --factory-startup --python addon_test.py -- ZIP OUT_DIR [IMAGE]
+# OUT_DIR is emptied first.
 # The add-on installs from the build's zip and enables; it bakes a tilted 0.3 x 0.2 m plane for
 # 12 frames; the imported volume has a `droplets` grid, the water mesh lies on the plane within
 # a voxel, the material is water; and a small Cycles CPU render of frame 12 differs from the dry
@@ -8,6 +9,7 @@
 # there (docs/images/blender-frame.png is made so).
 import math
 import os
+import shutil
 import sys
 import time
 
@@ -103,9 +105,11 @@ def bake_and_import(pane):
               os.path.exists(os.path.join(folder, f"drops.{f:04d}.vdb")), f"frame {f} baked")
     import rivulet  # the module backend put it on sys.path
     config = rivulet.Config(os.path.join(folder, "config.yaml"))
-    check(abs(config["pane.tilt_deg"] - TILT_DEG) < 1e-9 and config["pane.drops_side"] == "near"
-          and abs(config["pane.width_m"] - 0.3) < 1e-9 and abs(config["pane.height_m"] - 0.2) < 1e-9,
-          "the pane reads as 0.3 x 0.2 m, tilted 60 degrees, drops on the camera's side (near)")
+    # (Blender's matrices are single precision)
+    tilt, w, h = config["pane.tilt_deg"], config["pane.width_m"], config["pane.height_m"]
+    check(abs(tilt - TILT_DEG) < 1e-4 and config["pane.drops_side"] == "near" and
+          abs(w - 0.3) < 1e-6 and abs(h - 0.2) < 1e-6,
+          f"({w}, {h}, {tilt}, {config['pane.drops_side']}): the pane reads as 0.3 x 0.2 m, tilted 60 degrees, drops on the camera's side (near)")
     stamp = os.path.getmtime(os.path.join(folder, "drops.0012.vdb"))
     check(bpy.ops.rivulet.bake() == {"FINISHED"}, "a second bake finishes")
     check(os.path.getmtime(os.path.join(folder, "drops.0012.vdb")) == stamp,
@@ -244,7 +248,8 @@ def check_render(mesh_obj):
 
 
 def main():
-    os.makedirs(OUT, exist_ok=True)
+    shutil.rmtree(OUT, ignore_errors=True)  # no cache of an earlier run
+    os.makedirs(OUT)
     install_addon()
     bpy.ops.wm.save_as_mainfile(filepath=os.path.join(OUT, "rain.blend"))
     pane, n = build_scene()
