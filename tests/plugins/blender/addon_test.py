@@ -46,6 +46,40 @@ def install_addon():
           "enabled: bpy.ops.rivulet.bake and bpy.ops.rivulet.import_cache exist")
 
 
+def check_pane_geometry():
+    """The pane a plane reads as, worked out by hand for a 0.15 x 0.1 m window facing -Y."""
+    from rivulet_blender import pane as pane_module
+    bpy.ops.mesh.primitive_plane_add(size=1)
+    plane = bpy.context.active_object
+    plane.scale = (0.15, 0.1, 1)
+    plane.rotation_euler = (math.radians(90), 0, 0)  # its normal: world -Y
+    bpy.context.view_layer.update()
+    close = lambda a, b: (Vector(a) - Vector(b)).length < 1e-6
+    p = pane_module.pane_of(plane, "FRONT", (0, -1, 0), 0.005)
+    # seen from -Y: x right is world +X, y up is world +Z; the wet surface z = 0 on the plane
+    check(p.drops_side == "near" and abs(p.tilt_deg - 90) < 1e-4 and
+          abs(p.width_m - 0.15) < 1e-6 and abs(p.height_m - 0.1) < 1e-6 and
+          close(p.matrix @ Vector((0, 0, 0)), (-0.075, 0, -0.05)) and
+          close(p.matrix @ Vector((0.15, 0.1, 0.002)), (0.075, -0.002, 0.05)),
+          "a window with the camera on its wet side: near, 90 degrees, corners in place")
+    p = pane_module.pane_of(plane, "FRONT", (0, 1, 0), 0.005)
+    # seen from +Y: x right is world -X; the far face z = -thickness lies on the plane, caps
+    # (z below it) hang away from the camera, towards -Y
+    check(p.drops_side == "far" and
+          close(p.matrix @ Vector((0, 0, -0.005)), (0.075, 0, -0.05)) and
+          close(p.matrix @ Vector((0, 0, -0.007)), (0.075, -0.002, -0.05)),
+          "the camera on the dry side: far, caps hanging away from it")
+    p = pane_module.pane_of(plane, "BACK", (0, 1, 0), 0.005)
+    check(p.drops_side == "near" and abs(p.tilt_deg - 90) < 1e-4, "the back face wet: near")
+    for rx, face, tilt in ((0, "FRONT", 0), (0, "BACK", 180), (180, "FRONT", 180),
+                           (120, "FRONT", 120), (60, "BACK", 120)):
+        plane.rotation_euler = (math.radians(rx), 0, 0)
+        bpy.context.view_layer.update()
+        got = pane_module.pane_of(plane, face, None).tilt_deg
+        check(abs(got - tilt) < 1e-4, f"rotated {rx} deg, {face} face wet: tilt {tilt} ({got:.4f})")
+    bpy.data.objects.remove(plane, do_unlink=True)
+
+
 def build_scene():
     scene = bpy.context.scene
     for obj in list(bpy.data.objects):
@@ -251,6 +285,7 @@ def main():
     shutil.rmtree(OUT, ignore_errors=True)  # no cache of an earlier run
     os.makedirs(OUT)
     install_addon()
+    check_pane_geometry()
     bpy.ops.wm.save_as_mainfile(filepath=os.path.join(OUT, "rain.blend"))
     pane, n = build_scene()
     bake_and_import(pane)
