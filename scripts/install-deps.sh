@@ -16,6 +16,7 @@ packages=(
   openexr libopenvdb-tools python3-openvdb python3-openimageio
   ffmpeg fonts-dejavu-core clang-format ccache
   slurm-wlm munge
+  pybind11-dev python3-dev python3-pytest python3-numpy blender
 )
 
 missing=()
