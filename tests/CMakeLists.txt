@@ -39,3 +39,7 @@ rivulet_test_module(cli rivulet::core)
 if(TARGET rivulet_cli_tests)
   add_dependencies(rivulet_cli_tests rivulet)
 endif()
+# Host integrations (plugins/): tests/plugins/<plugin>/ when the plugin is built.
+if(TARGET rivulet_openfx)
+  add_subdirectory(plugins/openfx)
+endif()
