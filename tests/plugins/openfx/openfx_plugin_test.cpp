@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <string>
 
@@ -251,8 +252,6 @@ TEST_F(OpenFxPluginTest, FilterFrameEqualsTheCli) {
   EXPECT_EQ(d.max_abs, 0.0f) << d.differing << " samples differ";
   // The drops changed the frame: it is not the plate.
   EXPECT_GT(compare(got, plate_).differing, 100);
-  // The frame docs/openfx.md shows, when asked for.
-  if (const char* doc = std::getenv("RIVULET_OFX_DOC_FRAME")) write_exr(doc, got);
 }
 
 // Every look parameter away from its default, a non-linear plate space, the general context
@@ -430,6 +429,121 @@ TEST_F(OpenFxPluginTest, DryPaneIsAnIdentity) {
   inst->set("fog", 0.0);
   write_aovs(path("aov.####.exr"), 1, 2);
   EXPECT_EQ(inst->is_identity(2).first, kOfxStatReplyDefault);
+}
+
+// The Output choices equal the CLI's extra layers: drops only = `drops.*`, STMap = `stmap.R/G`.
+TEST_F(OpenFxPluginTest, OutputChoicesEqualTheCliLayers) {
+  write_aovs(path("aov.####.exr"), 1, 2);
+  write_plates(plate_, path("plate.####.exr"), 1, 2);
+  cli_comp(path("plate.####.exr"),
+           "--plate-colorspace ACEScg --out-colorspace ACEScg --layers drops,stmap", 2);
+  const TopDownImage drops = read_exr(expand(path("out.####.exr"), 2), "drops.");
+  TopDownImage stmap = read_exr(expand(path("out.####.exr"), 2), "stmap.", {"R", "G"});
+  for (std::size_t i = 3; i < stmap.rgba.size(); i += 4) stmap.rgba[i] = 1.0f;
+  Host host(RIVULET_OFX_BUNDLE);
+  auto inst = instance(host, kOfxImageEffectContextFilter);
+  inst->set("plateColorspace", std::string("ACEScg"));
+  inst->set("output", 1);
+  const auto r_drops = inst->render(2);
+  ASSERT_EQ(r_drops.status, kOfxStatOK) << r_drops.persistent_message;
+  EXPECT_EQ(compare(to_top_down(r_drops.output), drops).max_abs, 0.0f);
+  EXPECT_GT(compare(to_top_down(r_drops.output),
+                    TopDownImage{kW, kH, std::vector<float>(kW * kH * 4, 0.0f)})
+                .differing,
+            100);  // there are drops in the layer
+  inst->set("output", 2);
+  const auto r_stmap = inst->render(2);
+  ASSERT_EQ(r_stmap.status, kOfxStatOK) << r_stmap.persistent_message;
+  EXPECT_EQ(compare(to_top_down(r_stmap.output), stmap).max_abs, 0.0f);
+}
+
+// 8-bit and 16-bit clips: the output is the CLI's float frame of the same (quantised) plate,
+// clamped and rounded to the depth.
+TEST_F(OpenFxPluginTest, IntegerDepthsAreTheFloatFrameRounded) {
+  write_aovs(path("aov.####.exr"), 1, 2);
+  Host host(RIVULET_OFX_BUNDLE);
+  for (const auto& [depth, levels] : {std::pair<std::string, float>{kOfxBitDepthByte, 255.0f},
+                                      std::pair<std::string, float>{kOfxBitDepthShort, 65535.0f}}) {
+    TopDownImage quantised = plate_;
+    for (float& v : quantised.rgba) v = std::lround(v * levels) / levels;
+    write_plates(quantised, path("q.####.exr"), 2, 2);
+    const TopDownImage ref =
+        cli_comp(path("q.####.exr"), "--plate-colorspace ACEScg --out-colorspace ACEScg", 2);
+    auto inst = host.create(kOfxImageEffectContextFilter);
+    inst->set("aovFiles", path("aov.####.exr"));
+    inst->set("plateColorspace", std::string("ACEScg"));
+    inst->set_source(to_host(plate_, depth));
+    const auto r = inst->render(2);
+    ASSERT_EQ(r.status, kOfxStatOK) << r.persistent_message;
+    ASSERT_EQ(r.output.depth, depth);
+    TopDownImage expected = ref;
+    for (float& v : expected.rgba) v = std::lround(std::clamp(v, 0.0f, 1.0f) * levels) / levels;
+    EXPECT_EQ(compare(to_top_down(r.output), expected).max_abs, 0.0f) << depth;
+  }
+}
+
+// Raytrace through the VDB level sets equals the CLI's; a missing and a damaged VDB fail the
+// render with the file named.
+TEST_F(OpenFxPluginTest, RaytraceEqualsTheCliAndNamesABadVdb) {
+  write_aovs(path("aov.####.exr"), 1, 3, false, path("drops.####.vdb"));
+  write_plates(plate_, path("plate.####.exr"), 1, 3);
+  const TopDownImage ref = cli_comp(path("plate.####.exr"),
+                                    "--plate-colorspace ACEScg --out-colorspace ACEScg --mode "
+                                    "raytrace --trails 1 --vdb '" +
+                                        path("drops.####.vdb") + "'",
+                                    3);
+  Host host(RIVULET_OFX_BUNDLE);
+  auto inst = instance(host, kOfxImageEffectContextFilter);
+  inst->set("plateColorspace", std::string("ACEScg"));
+  inst->set("mode", 2);
+  inst->set("trails", 1);
+  inst->set("vdbFiles", path("drops.####.vdb"));
+  const auto r = inst->render(3);
+  ASSERT_EQ(r.status, kOfxStatOK) << r.persistent_message;
+  EXPECT_EQ(compare(to_top_down(r.output), ref).max_abs, 0.0f);
+  fs::remove(path("drops.0002.vdb"));
+  const auto missing = inst->render(2);
+  EXPECT_EQ(missing.status, kOfxStatFailed);
+  EXPECT_EQ(missing.persistent_message, "OfxMessageError: VDB frame 2 is missing: '" +
+                                            path("drops.0002.vdb") + "' does not exist");
+  { std::ofstream(path("drops.0001.vdb"), std::ios::trunc) << "not a VDB"; }
+  const auto damaged = inst->render(1);
+  EXPECT_EQ(damaged.status, kOfxStatFailed);
+  EXPECT_NE(damaged.persistent_message.find(path("drops.0001.vdb")), std::string::npos)
+      << damaged.persistent_message;
+}
+
+// The frame docs/openfx.md shows: 40 drops of 5-120 uL over the test plate at 480 x 240,
+// rendered through the test host. Run on purpose with RIVULET_OFX_DOC_FRAME=out.exr and
+// --gtest_also_run_disabled_tests.
+TEST_F(OpenFxPluginTest, DISABLED_DocumentationFrame) {
+  const char* out = std::getenv("RIVULET_OFX_DOC_FRAME");
+  ASSERT_NE(out, nullptr);
+  constexpr int w = 480, h = 240;
+  std::vector<sim::Droplet> drops;
+  for (int k = 0; k < 40; ++k) {
+    sim::Droplet d;
+    d.id = static_cast<std::uint64_t>(k + 1);
+    d.x_m = 0.01 + 0.18 * std::fmod(k * 0.618034, 1.0);
+    d.y_m = 0.01 + 0.08 * std::fmod(k * 0.4142136 + 0.1, 1.0);
+    d.volume_m3 = (5 + 115 * std::fmod(k * 0.3027756, 1.0)) * 1e-9;
+    d.contact_angle_rad = 75.0 * M_PI / 180.0;
+    drops.push_back(d);
+  }
+  const field::HeightField hf(drops, nullptr);
+  const field::AovFrame frame = field::rasterise_aovs(hf, nullptr, {w, h, kPaneW, kPaneH}, {});
+  io::AovHeader header;
+  header.frame = 1;
+  header.pane_width_m = kPaneW;
+  header.pane_height_m = kPaneH;
+  header.glass_thickness_m = 0.005;
+  io::write_aov_exr(path("aov.0001.exr"), frame, header);
+  Host host(RIVULET_OFX_BUNDLE);
+  auto inst = instance(host, kOfxImageEffectContextFilter);
+  inst->set_source(to_host(make_plate(w, h)));
+  const auto r = inst->render(1);
+  ASSERT_EQ(r.status, kOfxStatOK) << r.persistent_message;
+  write_exr(out, to_top_down(r.output));
 }
 
 }  // namespace
