@@ -243,6 +243,8 @@ TEST_F(OpenFxPluginTest, FilterFrameEqualsTheCli) {
   Host host(RIVULET_OFX_BUNDLE);
   auto inst = instance(host, kOfxImageEffectContextFilter);
   inst->set("plateColorspace", std::string("ACEScg"));
+  // The Source clip holds the plate as the host read it from the EXR file.
+  inst->set_source(to_host(read_exr(expand(path("plate.####.exr"), 4))));
   const auto r = inst->render(4);
   ASSERT_EQ(r.status, kOfxStatOK) << r.persistent_message;
   EXPECT_EQ(r.persistent_message, "");
