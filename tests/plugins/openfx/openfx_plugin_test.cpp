@@ -256,16 +256,19 @@ TEST_F(OpenFxPluginTest, FilterFrameEqualsTheCli) {
   EXPECT_GT(compare(got, plate_).differing, 100);
 }
 
-// Every look parameter away from its default, a non-linear plate space, the general context
-// (no Holdout connected).
+// Every look parameter away from its default, an environment map, a non-linear plate space,
+// the general context (no Holdout connected).
 TEST_F(OpenFxPluginTest, GeneralFrameWithLookParametersEqualsTheCli) {
   write_aovs(path("aov.####.exr"), 1, 4);
   write_plates(plate_, path("plate.####.exr"), 1, 4);
+  write_exr(path("env.exr"), make_plate(64, 32));  // a lat-long sky the water reflects
   const TopDownImage ref = cli_comp(
       path("plate.####.exr"),
       "--plate-colorspace 'sRGB - Texture' --out-colorspace 'sRGB - Texture' --mode distort "
       "--fog 0.2 --tint 0.9,0.6,0.5 --highlight 2 --trails 3 --trail-alpha 0.2 --fstop 2.8 "
-      "--focus-m 0.4 --film-blur-px 4 --film-distort-px 1 --plate-distance-m 6 --focal-mm 40",
+      "--focus-m 0.4 --film-blur-px 4 --film-distort-px 1 --plate-distance-m 6 --focal-mm 40 "
+      "--env '" +
+          path("env.exr") + "' --env-colorspace 'Linear Rec.709 (sRGB)'",
       4);
   Host host(RIVULET_OFX_BUNDLE);
   auto inst = instance(host, kOfxImageEffectContextGeneral);
@@ -282,6 +285,8 @@ TEST_F(OpenFxPluginTest, GeneralFrameWithLookParametersEqualsTheCli) {
   inst->set("filmDistortPx", 1.0);
   inst->set("plateDistanceM", 6.0);
   inst->set("focalMm", 40.0);
+  inst->set("environment", path("env.exr"));
+  inst->set("environmentColorspace", std::string("Linear Rec.709 (sRGB)"));
   const auto r = inst->render(4);
   ASSERT_EQ(r.status, kOfxStatOK) << r.persistent_message;
   const Difference d = compare(to_top_down(r.output), ref);
