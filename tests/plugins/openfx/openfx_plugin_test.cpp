@@ -3,6 +3,7 @@
 // filter and general contexts, a proxy render equals the comp of the half-size plate, a render
 // window equals the same region of the full frame, two threads equal one, a missing AOV frame
 // fails with a message that the next good render clears, and a host without suites is refused.
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -551,6 +552,28 @@ TEST_F(OpenFxPluginTest, DISABLED_DocumentationFrame) {
   const auto r = inst->render(1);
   ASSERT_EQ(r.status, kOfxStatOK) << r.persistent_message;
   write_exr(out, to_top_down(r.output));
+}
+
+// Scrubbing back to a frame uses the AOVs the instance read (a file damaged behind its back with
+// its time kept is not read again); a file written again is read again, and a damaged one
+// fails the render naming it.
+TEST_F(OpenFxPluginTest, CachedAovsAreNotReadAgainUntilRewritten) {
+  write_aovs(path("aov.####.exr"), 1, 2);
+  Host host(RIVULET_OFX_BUNDLE);
+  auto inst = instance(host, kOfxImageEffectContextFilter);
+  const auto first = inst->render(2);
+  ASSERT_EQ(first.status, kOfxStatOK) << first.persistent_message;
+  const std::string aov = path("aov.0002.exr");
+  const auto written = fs::last_write_time(aov);
+  { std::ofstream(aov, std::ios::trunc) << "not an EXR"; }
+  fs::last_write_time(aov, written);
+  const auto again = inst->render(2);
+  ASSERT_EQ(again.status, kOfxStatOK) << again.persistent_message;
+  EXPECT_EQ(again.output.bytes, first.output.bytes);
+  fs::last_write_time(aov, written + std::chrono::seconds(5));
+  const auto damaged = inst->render(2);
+  EXPECT_EQ(damaged.status, kOfxStatFailed);
+  EXPECT_NE(damaged.persistent_message.find(aov), std::string::npos) << damaged.persistent_message;
 }
 
 }  // namespace
