@@ -43,6 +43,9 @@ namespace rivulet::ofx::testing {
 
 using PropertySet = OfxPropertySetStruct;
 
+/// The host's property suite over OfxPropertySetStruct (ofx_test_properties.cpp).
+const OfxPropertySuiteV1& property_suite();
+
 /// An image in host memory: `components` floats (or shorts, bytes) per pixel, rows bottom-up
 /// from bounds.y1.
 struct HostBuffer {
