@@ -42,3 +42,7 @@ endif()
 # The plugins' tests: the Python module (pytest) and the Blender add-on (headless Blender).
 add_subdirectory(python)
 add_subdirectory(plugins/blender)
+# Host integrations (plugins/): tests/plugins/<plugin>/ when the plugin is built.
+if(TARGET rivulet_openfx)
+  add_subdirectory(plugins/openfx)
+endif()
