@@ -190,7 +190,7 @@ TEST(Farm, NoReachableSlurmIsAnErrorNamingSlurmConfAndSbatch) {
 }
 
 // The Done-when shot: 48 frames at 640x360, refract, chunks of 8, on 2 local workers.
-TEST(FarmLong, LocalSchedulerMatchesOneMachine) {
+TEST(Farm, LongLocalSchedulerMatchesOneMachine) {
   if (!python_readers()) GTEST_SKIP() << "needs /usr/bin/python3 with OpenImageIO and pyopenvdb";
   TempDir dir("farm-local");
   const ShotSpec spec;
@@ -251,7 +251,7 @@ constexpr const char* kWaitForEmptyQueue =
 
 // The same shot through Slurm: one outputs task cancelled mid-run, status shows it, resume
 // completes the shot, and every output equals one machine's.
-TEST(FarmLong, SlurmMatchesOneMachineAndResumesACancelledTask) {
+TEST(Farm, LongSlurmMatchesOneMachineAndResumesACancelledTask) {
   if (run_shell("command -v slurmctld && command -v slurmd && command -v sbatch", "/").status !=
       0) {
     GTEST_SKIP() << "Debian's slurm-wlm is not installed (scripts/install-deps.sh)";
