@@ -37,7 +37,8 @@ TEST(SimMaps, APresetsMapIsFoundBesideThePreset) {
       dir.path());
   EXPECT_EQ(r.status, 0) << r.output;
   // Without the map the error names it where the preset says it is, not beside the shot.
-  EXPECT_THAT(r.output, HasSubstr("surface.affinity_map: map 'shots/a/../../presets/maps/aff.png"));
+  const std::string map = (dir.path() / "presets/maps/aff.png").string();
+  EXPECT_THAT(r.output, HasSubstr("surface.affinity_map: map '" + map + "'"));
   EXPECT_THAT(r.output, HasSubstr("status 1"));
   EXPECT_TRUE(fs::is_regular_file(dir.path() / "s.json"));
 }
@@ -50,8 +51,9 @@ TEST(SimMaps, AnOutputMayNotOverwriteAMap) {
       "rivulet sim --config shots/a/shot.yaml --frames 1 --points presets/maps/aff.png",
       dir.path());
   EXPECT_EQ(r.status, 1);
-  EXPECT_THAT(r.output, HasSubstr("--points 'presets/maps/aff.png' would overwrite the input "
-                                  "'shots/a/../../presets/maps/aff.png' (surface.affinity_map)"));
+  const std::string map = (dir.path() / "presets/maps/aff.png").string();
+  EXPECT_THAT(r.output, HasSubstr("--points 'presets/maps/aff.png' would overwrite the input '" +
+                                  map + "' (surface.affinity_map)"));
 }
 
 }  // namespace

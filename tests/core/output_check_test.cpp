@@ -52,12 +52,13 @@ TEST(OutputCheck, AnOutputNamingAnInputIsRefusedWhateverTheSpelling) {
 
 TEST(OutputCheck, PatternsAreExpandedForEveryFrame) {
   TempDir dir;
-  const std::string plate = dir.write("p.0003.exr", "x");
+  dir.write("p.0003.exr", "x");
+  const std::string first = dir.str() + "/p.0001.exr";  // not on disk yet, but read as frame 1
   RunFiles files;
   files.input("--plate", FramePattern::parse(dir.str() + "/p.####.exr"), {1, 2, 3});
   files.output("--out", FramePattern::parse(dir.str() + "/p.%04d.exr"), {1, 2, 3});
   EXPECT_EQ(check_text(files),
-            "--out '" + plate + "' would overwrite the input '" + plate + "' (--plate)");
+            "--out '" + first + "' would overwrite the input '" + first + "' (--plate)");
   RunFiles other_frames;  // frame 3 of the plate is not read: nothing overwritten
   other_frames.input("--plate", FramePattern::parse(dir.str() + "/p.####.exr"), {1, 2});
   other_frames.output("--out", FramePattern::parse(dir.str() + "/p.%04d.exr"), {5, 6});
@@ -104,6 +105,12 @@ TEST(OutputCheck, MakesOutputFoldersAndRefusesUnwritableOnes) {
   EXPECT_EQ(check_text(files), "no error");
   EXPECT_TRUE(fs::is_directory(dir.str() + "/new/deeper"));
   EXPECT_TRUE(fs::is_empty(dir.str() + "/new/deeper"));  // the probe is gone
+  const std::string file = dir.write("file.txt", "x");   // a file where a folder should be
+  RunFiles blocked;
+  blocked.output("--out", file + "/a.exr");
+  EXPECT_EQ(check_text(blocked), "--out: cannot write '" + file +
+                                     "/a.exr': cannot create folder '" + file +
+                                     "': Not a directory");
   if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
   const std::string locked = dir.str() + "/locked";
   fs::create_directories(locked);
