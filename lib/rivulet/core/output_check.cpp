@@ -19,19 +19,42 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Names under which a path is known: its canonical form, and for an existing file its device and
-// inode (so that a hard link or a second spelling is the same file).
-std::vector<std::string> identities(const std::string& path) {
-  std::error_code ec;
-  fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  std::vector<std::string> out{ec ? path : canonical.string()};
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
-    out.push_back(fmt::format("inode {}:{}", static_cast<unsigned long long>(st.st_dev),
-                              static_cast<unsigned long long>(st.st_ino)));
+// What the check knows of a path: the names it is known under (its canonical folder and file
+// name, and for an existing file its device and inode, so that a hard link, a symlink or a second
+// spelling is the same file) and whether it exists and is a regular file.
+struct PathFacts {
+  std::vector<std::string> ids;
+  bool exists = false, regular = false;
+};
+
+// Canonicalises each folder once: a pattern over 100k frames costs one stat per file.
+class PathFactCache {
+ public:
+  PathFacts of(const std::string& path) {
+    const fs::path p(path);
+    const std::string folder = p.parent_path().string();
+    auto it = folders_.find(folder);
+    if (it == folders_.end()) {
+      std::error_code ec;
+      const fs::path abs = fs::absolute(folder.empty() ? fs::path(".") : fs::path(folder), ec);
+      fs::path canonical = fs::weakly_canonical(abs, ec);
+      it = folders_.emplace(folder, ec ? abs.string() : canonical.string()).first;
+    }
+    PathFacts facts;
+    facts.ids.push_back((fs::path(it->second) / p.filename()).string());
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+      facts.exists = true;
+      facts.regular = S_ISREG(st.st_mode);
+      facts.ids.push_back(fmt::format("inode {}:{}", static_cast<unsigned long long>(st.st_dev),
+                                      static_cast<unsigned long long>(st.st_ino)));
+    }
+    return facts;
   }
-  return out;
-}
+
+ private:
+  std::unordered_map<std::string, std::string> folders_;
+};
 
 struct Named {
   const FileSet* set;
@@ -40,11 +63,11 @@ struct Named {
 
 class Index {
  public:
-  void add(const FileSet& set, const std::string& path) {
-    for (std::string& id : identities(path)) by_id_.emplace(std::move(id), Named{&set, path});
+  void add(const PathFacts& facts, const FileSet& set, const std::string& path) {
+    for (const std::string& id : facts.ids) by_id_.emplace(id, Named{&set, path});
   }
-  const Named* find(const std::string& path) const {
-    for (const std::string& id : identities(path)) {
+  const Named* find(const PathFacts& facts) const {
+    for (const std::string& id : facts.ids) {
       if (auto it = by_id_.find(id); it != by_id_.end()) return &it->second;
     }
     return nullptr;
@@ -54,22 +77,20 @@ class Index {
   std::unordered_map<std::string, Named> by_id_;
 };
 
-void check_one(const FileSet& set, const std::string& path, const Index& inputs,
-               const Index& outputs, const OutputPolicy& policy) {
-  if (const Named* in = inputs.find(path)) {
+void check_one(const FileSet& set, const std::string& path, const PathFacts& facts,
+               const Index& inputs, const Index& outputs, const OutputPolicy& policy) {
+  if (const Named* in = inputs.find(facts)) {
     throw OutputError(fmt::format("{} '{}' would overwrite the input '{}' ({})", set.option, path,
                                   in->path, in->set->option));
   }
-  if (const Named* other = outputs.find(path); other && other->set != &set) {
+  if (const Named* other = outputs.find(facts); other && other->set != &set) {
     throw OutputError(fmt::format("{} '{}' is also written by {} (each output needs its own file)",
                                   set.option, path, other->set->option));
   }
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (fs::exists(status) && !fs::is_regular_file(status)) {
+  if (facts.exists && !facts.regular) {
     throw OutputError(fmt::format("{} '{}' exists and is not a regular file", set.option, path));
   }
-  if (policy.no_clobber && fs::exists(status)) {
+  if (policy.no_clobber && facts.exists) {
     throw OutputError(fmt::format("{} '{}' exists and --no-clobber is given", set.option, path));
   }
 }
@@ -134,15 +155,17 @@ RunFiles& RunFiles::add(std::vector<FileSet>& sets, const std::string& option,
 }
 
 void RunFiles::check(const OutputPolicy& policy) const {
+  PathFactCache cache;
   Index inputs, outputs;
   for (const FileSet& set : inputs_) {
-    for (const std::string& path : set.paths()) inputs.add(set, path);
+    for (const std::string& path : set.paths()) inputs.add(cache.of(path), set, path);
   }
   std::vector<std::pair<const FileSet*, std::string>> writes;
   for (const FileSet& set : outputs_) {
     for (const std::string& path : set.paths()) {
-      check_one(set, path, inputs, outputs, policy);
-      outputs.add(set, path);
+      const PathFacts facts = cache.of(path);
+      check_one(set, path, facts, inputs, outputs, policy);
+      outputs.add(facts, set, path);
       writes.emplace_back(&set, path);
     }
   }
