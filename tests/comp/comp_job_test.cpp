@@ -17,7 +17,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "rivulet/core/error.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/field/height_field.h"
 #include "rivulet/io/aov_writer.h"
@@ -386,7 +388,10 @@ TEST_F(CompJobTest, HeaderValuesGivenOnTheCommandLineMustMatch) {
 TEST_F(CompJobTest, OutputNamingAnInputIsRefused) {
   write_plates(path("plate.####.exr"), 1, 1);
   write_aovs(path("a.####.exr"), 1, 1);
-  EXPECT_THROW(plan_comp_job(job(path("a.####.exr"), path("a.####.exr"), "1")), UsageError);
+  EXPECT_EQ(test::error_text<core::OutputError>(
+                [&] { plan_comp_job(job(path("a.####.exr"), path("a.####.exr"), "1")); }),
+            "--out '" + path("a.0001.exr") + "' would overwrite the input '" + path("a.0001.exr") +
+                "' (--aov)");
 }
 
 TEST_F(CompJobTest, CandleGlassKeepsItsPremultipliedEdges) {
