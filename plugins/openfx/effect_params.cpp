@@ -218,7 +218,7 @@ EffectParams read_params(OfxImageEffectHandle instance, OfxTime time) {
   comp::PlateCompSettings& s = p.settings;
   s.mode = static_cast<comp::CompMode>(r.integer("mode"));
   if (const int side = r.integer("dropsSide"); side > 0) {
-    s.drops_side = side == 1 ? field::DropsFace::Far : field::DropsFace::Near;
+    s.drops_side = side == 1 ? sim::DropsSide::Far : sim::DropsSide::Near;
   }
   if (const double t = r.real("glassThicknessMm"); t > 0) s.glass_thickness_mm = t;
   s.max_bounces = r.integer("maxBounces");

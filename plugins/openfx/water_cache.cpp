@@ -77,7 +77,7 @@ std::vector<int> WaterCache::history_locked(const EffectParams& params, int fram
     throw FrameError(
         fmt::format("AOV frame {}{} is missing: '{}' does not exist (the AOVs '{}' "
                     "have frames {})",
-                    f, why, pattern.expand(f), params.aov, comp::describe_frames(frames_)));
+                    f, why, pattern.expand(f), params.aov, core::describe_frames(frames_)));
   }
   return history;
 }
@@ -89,7 +89,7 @@ FrameInputs WaterCache::inputs(const EffectParams& params, int frame) {
   const auto pattern = core::FramePattern::parse(params.aov);
   for (int f : history_locked(params, frame)) in.history.push_back(aov_locked(pattern.expand(f)));
   in.aov_path = pattern.expand(frame);
-  if (params.settings.mode == comp::CompMode::raytrace) {
+  if (params.settings.mode == comp::CompMode::Raytrace) {
     if (params.vdb.empty()) throw UsageError("raytrace mode needs the VDB files (the droplets)");
     const std::string vdb = core::FramePattern::parse(params.vdb).expand(frame);
     auto it = meshes_.find(vdb);

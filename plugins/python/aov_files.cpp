@@ -54,7 +54,7 @@ py::dict attributes_of(const io::AovHeader& h) {
   a["framesPerSecond"] = h.fps;
   a[io::kAttrFrame] = h.frame;
   a[io::kAttrPaneSize] = py::make_tuple(h.pane_width_m, h.pane_height_m);
-  a[io::kAttrDropsSide] = io::drops_side_name(h.drops_side);
+  a[io::kAttrDropsSide] = sim::drops_side_name(h.drops_side);
   a[io::kAttrGlassThickness] = h.glass_thickness_m;
   a[io::kAttrVersion] = h.version;
   a[io::kAttrConfigHash] = h.config_hash;

@@ -236,10 +236,7 @@ class PySimulation {
                                  field::RasterSpec{w, h, pane.width_m, pane.height_m}, options);
   }
 
-  field::DropsFace face() const {
-    return config_->params.pane.drops_side == sim::DropsSide::Near ? field::DropsFace::Near
-                                                                   : field::DropsFace::Far;
-  }
+  sim::DropsSide face() const { return config_->params.pane.drops_side; }
 
   io::AovHeader header(const std::string& command_line) const {
     io::AovHeader h;

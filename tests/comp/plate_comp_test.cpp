@@ -40,7 +40,7 @@ TEST(PlateComp, TrailHistoryIsTheFramesBeforeFromTheFirstOnDisk) {
 TEST(PlateComp, FrameWaterRefusesADropsSideOtherThanTheHeaders) {
   const io::AovImage a = dry_aovs(4, 2);
   PlateCompSettings s;
-  s.drops_side = field::DropsFace::Near;
+  s.drops_side = sim::DropsSide::Near;
   try {
     frame_water({&a}, s, "a.0001.exr");
     FAIL() << "no error";

@@ -38,8 +38,8 @@ WaterField frame_water(const std::vector<const io::AovImage*>& history,
   const io::AovHeader& header = current.header;
   if (settings.drops_side && *settings.drops_side != header.drops_side) {
     throw ValueError(fmt::format("drops side {} differs from '{}' (rivulet/dropsSide = {})",
-                                 io::drops_side_name(*settings.drops_side), aov_path,
-                                 io::drops_side_name(header.drops_side)));
+                                 sim::drops_side_name(*settings.drops_side), aov_path,
+                                 sim::drops_side_name(header.drops_side)));
   }
   if (settings.glass_thickness_mm &&
       std::abs(*settings.glass_thickness_mm * 1e-3 - header.glass_thickness_m) > 1e-9) {
@@ -56,7 +56,7 @@ WaterField frame_water(const std::vector<const io::AovImage*>& history,
 
 std::shared_ptr<DropletMesh> droplet_mesh_for(const openvdb::FloatGrid& droplets,
                                               const io::AovHeader& header) {
-  const double face = header.drops_side == field::DropsFace::Far ? -header.glass_thickness_m : 0.0;
+  const double face = header.drops_side == sim::DropsSide::Far ? -header.glass_thickness_m : 0.0;
   return std::make_shared<DropletMesh>(droplets, face);
 }
 
@@ -73,7 +73,7 @@ CompResult composite_plate(const io::Plate& plate, const WaterField& water,
                               glass, settings.camera, settings.fit);
   const OpticsContext context{geometry, water, settings.optics};
   std::unique_ptr<DropOptics> optics;
-  if (settings.mode == CompMode::raytrace) {
+  if (settings.mode == CompMode::Raytrace) {
     if (!mesh) throw UsageError("raytrace needs the droplets level set of the frame (a VDB)");
     optics = std::make_unique<RaytraceOptics>(context, std::move(mesh), settings.max_bounces);
   } else {

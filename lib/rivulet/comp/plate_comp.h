@@ -23,20 +23,21 @@
 #include "rivulet/comp/premultiplied_color.h"
 #include "rivulet/comp/trails.h"
 #include "rivulet/io/aov_reader.h"
+#include "rivulet/sim/drops_side.h"
 
 namespace rivulet::comp {
 
 /// What `rivulet comp` is told about a frame besides its files (its options, CLI defaults).
 struct PlateCompSettings {
-  CompMode mode = CompMode::refract;
+  CompMode mode = CompMode::Refract;
   TrailOptions trails{12, 0.07};
   LookSettings look;
   OpticsSettings optics;  ///< optics.plate_distance_m is `--plate-distance-m`
   int max_bounces = 8;
   CameraSpec camera;  ///< focal, film back, f-stop; focus empty: the plate distance
-  FitMode fit = FitMode::none;
-  std::optional<field::DropsFace> drops_side;  ///< must match the AOV header when given
-  std::optional<double> glass_thickness_mm;    ///< must match the AOV header when given
+  FitMode fit = FitMode::None;
+  std::optional<sim::DropsSide> drops_side;  ///< must match the AOV header when given
+  std::optional<double> glass_thickness_mm;  ///< must match the AOV header when given
   LayerSet layers;
 };
 
