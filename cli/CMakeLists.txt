@@ -1,8 +1,14 @@
-# The `rivulet` executable: main.cpp plus one file per command.
+# The `rivulet` executable: main.cpp plus one file per command, and what only the CLI needs.
+# cli/demo/: the demo's procedural plate, a small library the executable and its test link.
+add_library(rivulet_demo STATIC demo/street_plate.cpp)
+target_include_directories(rivulet_demo PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(rivulet_demo PUBLIC rivulet::io PRIVATE rivulet::warnings)
+add_library(rivulet::demo ALIAS rivulet_demo)
+
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(rivulet ${sources})
 target_include_directories(rivulet PRIVATE "${PROJECT_SOURCE_DIR}")
-target_link_libraries(rivulet PRIVATE rivulet::comp CLI11::CLI11 rivulet::warnings)
+target_link_libraries(rivulet PRIVATE rivulet::comp rivulet::demo CLI11::CLI11 rivulet::warnings)
 if(NOT RIVULET_SANITIZE)
   # jemalloc's malloc replaces glibc's in this process (cli/malloc_conf.cpp).
   target_link_libraries(rivulet PRIVATE PkgConfig::JEMALLOC)

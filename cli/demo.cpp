@@ -20,7 +20,7 @@
 
 #include "cli/child_process.h"
 #include "cli/command.h"
-#include "rivulet/comp/street_plate.h"
+#include "cli/demo/street_plate.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 
@@ -155,16 +155,16 @@ class DemoRun {
     const auto start = std::chrono::steady_clock::now();
     say(fmt::format("== plate: {} frames of a night street, {}x{}, scene-linear ACEScg",
                     options_.frames, res_.width, res_.height));
-    comp::StreetPlateSpec spec;
+    StreetPlateSpec spec;
     spec.width = res_.width;
     spec.height = res_.height;
     spec.seed = options_.seed;
     spec.drift_x_px = 2.0 * res_.height / 720.0;
     spec.drift_y_px = 0.0;
-    const comp::StreetPlate plate(spec);
+    const StreetPlate plate(spec);
     tbb::parallel_for(1, options_.frames + 1, [&](int frame) {
-      comp::write_plate_exr(path(fmt::format("plate/street.{:04d}.exr", frame)),
-                            plate.render(frame), frame);
+      write_plate_exr(path(fmt::format("plate/street.{:04d}.exr", frame)), plate.render(frame),
+                      frame);
     });
     stages_.push_back({"plate",
                        seconds_since(start),
@@ -259,9 +259,9 @@ class DemoRun {
   void run_comp() {
     run_rivulet("comp",
                 {"comp", "--plate", path("plate/street.####.exr"), "--plate-colorspace",
-                 comp::kStreetPlateColorspace, "--aov", path("aov/drops.####.exr"), "--mode",
-                 "refract", "--trails", "12", "--frames", frames_, "--out",
-                 path("comp/wet.####.exr"), "--out-colorspace", "ACEScg"},
+                 kStreetPlateColorspace, "--aov", path("aov/drops.####.exr"), "--mode", "refract",
+                 "--trails", "12", "--frames", frames_, "--out", path("comp/wet.####.exr"),
+                 "--out-colorspace", "ACEScg"},
                 {path("comp/wet.####.exr")});
   }
 

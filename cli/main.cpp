@@ -8,7 +8,7 @@
 #include <oneapi/tbb/global_control.h>
 
 #include "cli/command.h"
-#include "rivulet/comp/library_versions.h"
+#include "cli/library_versions.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
@@ -35,7 +35,7 @@ namespace {
 
 std::string version_text() {
   std::string text = fmt::format("rivulet {}\n", version());
-  for (const auto& [name, ver] : comp::library_versions()) {
+  for (const auto& [name, ver] : library_versions()) {
     text += fmt::format("  {:<12} {}\n", name, ver);
   }
   return text;

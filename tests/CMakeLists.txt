@@ -1,12 +1,13 @@
 # Tests mirror lib/: tests/<module>/*_test.cpp build into one GoogleTest program per module.
-# tests/cli/ holds whole-command tests of the `rivulet` binary.
+# tests/cli/ holds whole-command tests of the `rivulet` binary, and tests of what only the CLI
+# has (tests/cli/demo/ for cli/demo/). Sub-folders mirror lib/'s (tests/comp/optics/, ...).
 include(GoogleTest)
 
 set(RIVULET_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "The shared/ folder with plates (tests that need it skip when it is absent)")
 
 function(rivulet_test_module name)
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp")
   if(NOT sources)
     return()
   endif()
@@ -35,7 +36,7 @@ rivulet_test_module(field rivulet::field)
 rivulet_test_module(io rivulet::io)
 rivulet_test_module(color rivulet::color)
 rivulet_test_module(comp rivulet::comp)
-rivulet_test_module(cli rivulet::core)
+rivulet_test_module(cli rivulet::core rivulet::demo rivulet::color)
 if(TARGET rivulet_cli_tests)
   add_dependencies(rivulet_cli_tests rivulet)
 endif()

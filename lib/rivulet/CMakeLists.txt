@@ -1,8 +1,9 @@
 # One library target per module; each may link only modules above it:
-# core <- sim <- field <- io, color <- comp <- cli. Sources are the module folder's *.cpp.
+# core <- sim <- field <- io, color <- comp <- cli. Sources are the *.cpp of the module folder and
+# its sub-folders (comp/optics/, comp/image/).
 function(rivulet_module name)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
   if(sources)
     add_library(rivulet_${name} STATIC ${sources})
     target_include_directories(rivulet_${name} PUBLIC "${PROJECT_SOURCE_DIR}/lib")

@@ -10,9 +10,9 @@
 
 #include "../comp/comp_fixtures.h"
 #include "rivulet/comp/compositor.h"
-#include "rivulet/comp/droplet_mesh.h"
-#include "rivulet/comp/raytrace_optics.h"
-#include "rivulet/comp/refract_optics.h"
+#include "rivulet/comp/optics/droplet_mesh.h"
+#include "rivulet/comp/optics/raytrace_optics.h"
+#include "rivulet/comp/optics/refract_optics.h"
 #include "rivulet/comp/trails.h"
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/field/height_field.h"

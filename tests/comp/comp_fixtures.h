@@ -7,8 +7,8 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
+#include "rivulet/comp/image/pixel_boxes.h"
 #include "rivulet/comp/pane_geometry.h"
-#include "rivulet/comp/pixel_boxes.h"
 #include "rivulet/comp/water_field.h"
 
 namespace rivulet::comp::testing {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "comp_fixtures.h"
+#include "comp/comp_fixtures.h"
 
 namespace rivulet::comp {
 namespace {

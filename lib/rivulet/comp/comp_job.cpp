@@ -14,21 +14,20 @@
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfVecAttribute.h>
 #include <fmt/format.h>
 
 #include "rivulet/color/color_system.h"
-#include "rivulet/comp/comp_exr_writer.h"
-#include "rivulet/comp/droplet_mesh.h"
-#include "rivulet/comp/droplets_vdb.h"
-#include "rivulet/comp/pinned_optics.h"
-#include "rivulet/comp/raytrace_optics.h"
+#include "rivulet/comp/optics/droplet_mesh.h"
+#include "rivulet/comp/optics/pinned_optics.h"
+#include "rivulet/comp/optics/raytrace_optics.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
 #include "rivulet/core/version.h"
 #include "rivulet/io/aov_reader.h"
+#include "rivulet/io/comp_exr_writer.h"
+#include "rivulet/io/droplets_vdb.h"
 #include "rivulet/io/plate_reader.h"
 #include "rivulet/io/plate_sequence.h"
 
@@ -276,7 +275,7 @@ std::vector<CompFrameReport> run_comp_job(
   const auto vdb_pat =
       job.mode == CompMode::raytrace ? core::FramePattern::parse(job.vdb) : core::FramePattern{};
   auto read_droplets_async = [&vdb_pat](int frame) {
-    return std::async(std::launch::async, read_droplets_grid, vdb_pat.expand(frame));
+    return std::async(std::launch::async, io::read_droplets_grid, vdb_pat.expand(frame));
   };
   if (job.mode == CompMode::raytrace) next_droplets = read_droplets_async(plan.frames.front());
   const color::ColorSystem colors = color::ColorSystem::load(job.ocio);
@@ -410,22 +409,26 @@ std::vector<CompFrameReport> run_comp_job(
       if (job.layers.drops) convert_premultiplied(result.drops, true, colors, working, target);
       if (job.layers.trails) convert_premultiplied(result.trails, true, colors, working, target);
 
-      Imf::Header out_header;
       const std::string out_space = target.display.empty()
                                         ? colors.canonical_name(target.colorspace)
                                         : target.display + " / " + target.view;
-      const bool same_space =
+      io::ExrMetadata metadata;
+      metadata.carried_from = &plate;
+      metadata.carry_chromaticities =
           target.display.empty() &&
           colors.canonical_name(target.colorspace) == colors.canonical_name(job.plate_colorspace);
-      io::copy_metadata_to(plate, out_header, same_space);
-      out_header.insert("oiio:ColorSpace", Imf::StringAttribute(out_space));
-      out_header.insert("rivulet/colorspace", Imf::StringAttribute(out_space));
-      out_header.insert("rivulet/commandLine", Imf::StringAttribute(job.command_line));
-      out_header.insert("rivulet/version", Imf::StringAttribute(version()));
-      CompExrOptions exr;
+      metadata.strings = {{"oiio:ColorSpace", out_space},
+                          {"rivulet/colorspace", out_space},
+                          {"rivulet/commandLine", job.command_line},
+                          {"rivulet/version", version()}};
+      io::CompExrOptions exr;
       exr.alpha = plate.has_alpha;
       exr.half = job.out_half;
-      write_comp_exr(report.output, result, job.layers, out_header, exr);
+      io::write_comp_exr(report.output,
+                         {&result.beauty, job.layers.drops ? &result.drops : nullptr,
+                          job.layers.trails ? &result.trails : nullptr,
+                          job.layers.stmap ? &result.stmap : nullptr},
+                         metadata, exr);
       report.write_s = seconds_since(clock);
     });
     reports.push_back(report);

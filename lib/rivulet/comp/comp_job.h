@@ -13,7 +13,7 @@
 
 #include "rivulet/comp/compositor.h"
 #include "rivulet/comp/corner_pin.h"
-#include "rivulet/comp/drop_optics.h"
+#include "rivulet/comp/optics/drop_optics.h"
 #include "rivulet/comp/pane_geometry.h"
 #include "rivulet/comp/premultiplied_color.h"
 #include "rivulet/comp/trails.h"

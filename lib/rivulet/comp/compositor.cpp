@@ -1,5 +1,7 @@
-// One frame of the comp in the working space (DESIGN.md "Compositing" steps 4-8). See
-// compositor.h.
+// One frame of the comp in the working space (DESIGN.md "Compositing" steps 4-8), as a loop
+// over bands of rows: trace the band's wet pixels, then per pixel shade the background (film,
+// fog), the drop (footprint, plate seen, reflection, tint) and lay it into the beauty and the
+// layers; defocus last. See compositor.h.
 #include "rivulet/comp/compositor.h"
 
 #include <algorithm>
@@ -12,9 +14,9 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_reduce.h>
 
-#include "rivulet/comp/defocus.h"
-#include "rivulet/comp/fbm_noise.h"
-#include "rivulet/comp/mip_pyramid.h"
+#include "rivulet/comp/image/defocus.h"
+#include "rivulet/comp/image/fbm_noise.h"
+#include "rivulet/comp/image/mip_pyramid.h"
 
 namespace rivulet::comp {
 
@@ -68,6 +70,261 @@ std::array<float, 4> plate_mean(const io::Plate& plate) {
           static_cast<float>(total[2] / n), static_cast<float>(total[3] / n)};
 }
 
+// What every pixel of the frame shares: the inputs, the windows and the images written, laid
+// out before the band loop.
+struct Frame {
+  Frame(const io::Plate& plate, const WaterField& water, const PaneGeometry& geometry,
+        const DropOptics& optics, const LookSettings& look, const LayerSet& layers,
+        const Homography* pin, CompResult& result, io::Plate& drops_buf);
+
+  const io::Plate& plate;
+  const PaneGeometry& geometry;
+  const DropOptics& optics;
+  const LookSettings& look;
+  const LayerSet& layers;
+  CompResult& result;
+  io::Plate& drops_buf;                        // the drops layer, and the drops to defocus
+  io::PixelBox disp, wet, out_win, shade_win;  // shade_win: pixels that take the general path
+  Homography to_virtual;
+  double coc_px = 0;
+  bool fog = false, defocus = false;
+  std::unique_ptr<MipPyramid> mip;
+  std::array<float, 4> mean{0, 0, 0, 0};
+  double fog_blur_px = 0, inv_w = 0, inv_h = 0;
+};
+
+Frame::Frame(const io::Plate& plate_, const WaterField& water, const PaneGeometry& geometry_,
+             const DropOptics& optics_, const LookSettings& look_, const LayerSet& layers_,
+             const Homography* pin, CompResult& result_, io::Plate& drops_buf_)
+    : plate(plate_),
+      geometry(geometry_),
+      optics(optics_),
+      look(look_),
+      layers(layers_),
+      result(result_),
+      drops_buf(drops_buf_),
+      disp(plate_.display_window) {
+  coc_px = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
+  if (coc_px < 1.0) coc_px = 0.0;
+  const double margin = glass_shift_px(geometry) + 2.0 + coc_px;
+  wet = wet_window(water, geometry, disp, margin, pin);
+  to_virtual = pin ? pin->inverse() : Homography();
+  fog = look.fog > 0;
+  out_win = united(plate.data_window, wet);
+  if (fog) out_win = united(out_win, disp);
+  shade_win = fog ? disp : wet;
+  defocus = coc_px > 0 && !wet.empty();
+  result.coc_px = coc_px;
+  result.beauty = blank_image(disp, out_win);
+  if (layers.drops || defocus) drops_buf = blank_image(disp, out_win);
+  if (layers.trails) result.trails = blank_image(disp, out_win);
+  if (layers.stmap)
+    result.stmap.assign(static_cast<std::size_t>(box_width(out_win)) * box_height(out_win) * 2,
+                        0.0f);
+  if (!shade_win.empty()) mip = std::make_unique<MipPyramid>(plate);
+  if (fog) mean = plate_mean(plate);
+  fog_blur_px = box_width(disp) / 48.0;
+  inv_w = 1.0 / box_width(disp);
+  inv_h = 1.0 / box_height(disp);
+}
+
+// The traces of one band: rows y0-1 .. y1+1 over the wet columns (+1 each side), so that every
+// wet pixel of the band has its four neighbours for its footprint.
+class BandTrace {
+ public:
+  BandTrace(const Frame& f, int y0, int y1, std::vector<DropSample>& buffer)
+      : x0_(f.wet.min_x - 1),
+        y0_(y0 - 1),
+        width_(f.wet.empty() ? 0 : f.wet.max_x - x0_ + 2),
+        traced_(buffer) {
+    traced_.clear();
+    if (f.wet.empty() || y1 < f.wet.min_y - 1 || y0 > f.wet.max_y + 1) return;
+    const int y_end = y1 + 1, x_end = f.wet.max_x + 1;
+    traced_.resize(static_cast<std::size_t>(width_) * (y_end - y0_ + 1));
+    for (int y = y0_; y <= y_end; ++y) {
+      for (int x = x0_; x <= x_end; ++x) {
+        DropSample& s = traced_[static_cast<std::size_t>(y - y0_) * width_ + (x - x0_)];
+        const double px = x - f.disp.min_x + 0.5, py = y - f.disp.min_y + 0.5;
+        if (contains(f.wet, x, y)) {
+          s = f.optics.trace(px, py);
+        } else {
+          s.sample_px = Vec2(px, py);
+        }
+      }
+    }
+  }
+  bool empty() const { return traced_.empty(); }
+  const DropSample& at(int x, int y) const {
+    return traced_[static_cast<std::size_t>(y - y0_) * width_ + (x - x0_)];
+  }
+
+ private:
+  int x0_, y0_, width_;
+  std::vector<DropSample>& traced_;
+};
+
+// The plate seen through the glass beside the drops: through the wet film (soft blur and
+// ripple) and the fog the water clears. `film_px` is where the film makes the pixel look.
+std::array<float, 4> shade_background(const Frame& f, const WaterTexel& w, const float* base, int x,
+                                      int y, Vec2& film_px) {
+  std::array<float, 4> bg{base[0], base[1], base[2], base[3]};
+  const LookSettings& look = f.look;
+  if (w.wetness > 0 && (look.film_blur_px > 0 || look.film_distort_px > 0)) {
+    const Vec2 v = f.to_virtual.apply(film_px);
+    const Vec2 pane = f.geometry.pixel_to_pane(v.x, v.y);
+    const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
+    film_px += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
+    bg = f.mip->filtered(film_px.x + f.disp.min_x, film_px.y + f.disp.min_y,
+                         1.0 + look.film_blur_px * w.wetness);
+  }
+  if (f.fog) {
+    const float fog =
+        static_cast<float>(look.fog) * (1.0f - std::min(1.0f, w.coverage + w.wetness));
+    if (fog > 0) {
+      const Rgba haze = f.mip->filtered(x + 0.5, y + 0.5, f.fog_blur_px);
+      for (int k = 0; k < 4; ++k) {
+        const float fc = haze[k] * (1 - kFogScatter) + f.mean[k] * kFogScatter;
+        bg[k] = bg[k] * (1 - fog) + fc * fog;
+      }
+    }
+  }
+  return bg;
+}
+
+// Width of the plate area a wet pixel sees, in pixels: the spread of its neighbours' samples.
+double footprint_px(const BandTrace& trace, int x, int y, const DropSample& s) {
+  double fp = 1.0;
+  for (const auto& [dx, dy] :
+       {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+    const DropSample& nb = trace.at(x + dx, y + dy);
+    if (nb.wet) {
+      fp = std::max(fp, std::max(std::abs(nb.sample_px.x - s.sample_px.x),
+                                 std::abs(nb.sample_px.y - s.sample_px.y)));
+    }
+  }
+  return std::min(fp, kMaxFootprintPx);
+}
+
+// The drop's colour (not yet weighted by coverage): the plate where the ray lands, filtered over
+// the footprint, through the water's tint, plus the reflected environment and the highlight.
+std::array<float, 4> shade_drop(const Frame& f, const DropSample& s, const float* base, double fp) {
+  const LookSettings& look = f.look;
+  const Rgba seen = s.transmittance > 0 ? f.mip->filtered(s.sample_px.x + f.disp.min_x,
+                                                          s.sample_px.y + f.disp.min_y, fp)
+                                        : Rgba{0, 0, 0, base[3]};
+  const std::array<float, 3> env_rgb =
+      look.environment ? look.environment->lookup(s.reflected) : look.environment_rgb;
+  std::array<float, 4> c;
+  for (int k = 0; k < 3; ++k) {
+    float tint = 1.0f;
+    if (look.tint) tint = std::pow((*look.tint)[static_cast<std::size_t>(k)], s.thickness_m * 1e3f);
+    c[k] = finite_or_zero(seen[k] * s.transmittance * tint + s.reflectance * env_rgb[k] +
+                          s.highlight * static_cast<float>(look.highlight_intensity));
+  }
+  c[3] = finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]);
+  return c;
+}
+
+// Lays the drop of coverage `a` and colour `c` over the background into the beauty, and into
+// the drops and trails layers. With defocus the drops go to drops_buf alone, to be blurred and
+// laid over the beauty after the band loop (the beauty keeps the drop's alpha now).
+void layer_drop(const Frame& f, int x, int y, float a, float trail, const std::array<float, 4>& c,
+                const std::array<float, 4>& bg) {
+  float* out = f.result.beauty.pixel(x, y);
+  if (f.defocus) {
+    float* d = f.drops_buf.pixel(x, y);
+    for (int k = 0; k < 3; ++k) d[k] = a * c[k];
+    d[3] = a;
+    for (int k = 0; k < 4; ++k) out[k] = bg[k];
+    out[3] = bg[3] * (1 - a) + a * c[3];
+  } else {
+    for (int k = 0; k < 4; ++k) out[k] = a * c[k] + (1 - a) * bg[k];
+    if (f.layers.drops) {
+      float* d = f.drops_buf.pixel(x, y);
+      for (int k = 0; k < 3; ++k) d[k] = a * c[k];
+      d[3] = a;
+    }
+  }
+  if (f.layers.trails) {
+    float* t = f.result.trails.pixel(x, y);
+    const float ta = a * trail;
+    for (int k = 0; k < 3; ++k) t[k] = ta * c[k];
+    t[3] = ta;
+  }
+}
+
+// Writes the STMap entry: where pixel coordinate p looks, in Nuke's s, t (from the bottom-left).
+void set_stmap(const Frame& f, float* st, const Vec2& p) {
+  st[0] = static_cast<float>(p.x * f.inv_w);
+  st[1] = static_cast<float>(1.0 - p.y * f.inv_h);
+}
+
+// Shades pixel (x, y); returns whether it has water.
+bool shade_pixel(const Frame& f, const BandTrace& trace, int x, int y) {
+  static const float kZero[4] = {0, 0, 0, 0};
+  const float* base = contains(f.plate.data_window, x, y) ? f.plate.pixel(x, y) : kZero;
+  float* out = f.result.beauty.pixel(x, y);
+  const double px = x - f.disp.min_x + 0.5, py = y - f.disp.min_y + 0.5;
+  float* st = f.layers.stmap
+                  ? f.result.stmap.data() +
+                        (static_cast<std::size_t>(y - f.out_win.min_y) * box_width(f.out_win) +
+                         (x - f.out_win.min_x)) *
+                            2
+                  : nullptr;
+  if (st) set_stmap(f, st, Vec2(px, py));
+  if (!contains(f.shade_win, x, y)) {
+    std::copy(base, base + 4, out);
+    return false;
+  }
+  DropSample none;
+  none.sample_px = Vec2(px, py);
+  const DropSample& s = contains(f.wet, x, y) && !trace.empty() ? trace.at(x, y) : none;
+  Vec2 film_px(px, py);
+  const std::array<float, 4> bg = shade_background(f, s.water, base, x, y, film_px);
+  if (st) set_stmap(f, st, film_px);
+  const float a = s.water.coverage;
+  if (!(a > 0)) {
+    std::copy(bg.begin(), bg.end(), out);
+    if (f.defocus) std::fill(f.drops_buf.pixel(x, y), f.drops_buf.pixel(x, y) + 4, 0.0f);
+    return false;
+  }
+  const std::array<float, 4> c = shade_drop(f, s, base, footprint_px(trace, x, y, s));
+  if (st && a >= 0.5f) {
+    // Where no light gets through (total internal reflection) the map points outside the
+    // image, which STMap tools read as black: the dark rim.
+    if (s.transmittance > 0) {
+      set_stmap(f, st, s.sample_px);
+    } else {
+      st[0] = st[1] = -1.0f;
+    }
+  }
+  layer_drop(f, x, y, a, s.water.trail, c, bg);
+  return true;
+}
+
+// Shades rows y0 .. y1 of the output window; returns the number of wet pixels.
+long shade_band(const Frame& f, int y0, int y1, std::vector<DropSample>& buffer) {
+  const BandTrace trace(f, y0, y1, buffer);
+  long wet = 0;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = f.out_win.min_x; x <= f.out_win.max_x; ++x) wet += shade_pixel(f, trace, x, y);
+  }
+  return wet;
+}
+
+// Blurs the drops (and trails) by the circle of confusion and lays them over the beauty.
+void defocus_drops(const Frame& f, double coc_px) {
+  defocus_blur(f.drops_buf, coc_px);
+  if (f.layers.trails) defocus_blur(f.result.trails, coc_px);
+  tbb::parallel_for(f.out_win.min_y, f.out_win.max_y + 1, [&](int y) {
+    for (int x = f.out_win.min_x; x <= f.out_win.max_x; ++x) {
+      const float* d = f.drops_buf.pixel(x, y);
+      float* out = f.result.beauty.pixel(x, y);
+      for (int k = 0; k < 3; ++k) out[k] = d[k] + (1 - d[3]) * out[k];
+    }
+  });
+}
+
 }  // namespace
 
 io::PixelBox wet_window(const WaterField& water, const PaneGeometry& geometry,
@@ -116,189 +373,18 @@ CompResult composite_frame(const io::Plate& plate, const WaterField& water,
                            const LookSettings& look, const LayerSet& layers,
                            const Homography* pin) {
   CompResult result;
-  const io::PixelBox& disp = plate.display_window;
-  double coc = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
-  if (coc < 1.0) coc = 0.0;
-  result.coc_px = coc;
-  const double margin = glass_shift_px(geometry) + 2.0 + coc;
-  const io::PixelBox wet = wet_window(water, geometry, disp, margin, pin);
-  const Homography to_virtual = pin ? pin->inverse() : Homography();
-  const bool fog = look.fog > 0;
-  io::PixelBox out_win = united(plate.data_window, wet);
-  if (fog) out_win = united(out_win, disp);
-  const io::PixelBox shade_win = fog ? disp : wet;  // pixels that take the general path
-  result.beauty = blank_image(disp, out_win);
-  const bool defocus = coc > 0 && !wet.empty();
   io::Plate drops_buf;
-  if (layers.drops || defocus) drops_buf = blank_image(disp, out_win);
-  if (layers.trails) result.trails = blank_image(disp, out_win);
-  if (layers.stmap)
-    result.stmap.assign(static_cast<std::size_t>(box_width(out_win)) * box_height(out_win) * 2,
-                        0.0f);
-
-  std::unique_ptr<MipPyramid> mip;
-  std::array<float, 4> mean{0, 0, 0, 0};
-  if (!shade_win.empty()) mip = std::make_unique<MipPyramid>(plate);
-  if (fog) mean = plate_mean(plate);
-  const double fog_blur_px = box_width(disp) / 48.0;
-  const double inv_w = 1.0 / box_width(disp), inv_h = 1.0 / box_height(disp);
+  const Frame f(plate, water, geometry, optics, look, layers, pin, result, drops_buf);
   std::atomic<long> wet_pixels{0};
-
-  const int bands = (box_height(out_win) + kBandRows - 1) / kBandRows;
+  const int bands = (box_height(f.out_win) + kBandRows - 1) / kBandRows;
   tbb::enumerable_thread_specific<std::vector<DropSample>> band_buffers;
   tbb::parallel_for(0, bands, [&](int band) {
-    const int y0 = out_win.min_y + band * kBandRows;
-    const int y1 = std::min(out_win.max_y, y0 + kBandRows - 1);
-    // Trace rows y0-1 .. y1+1 over the wet columns (+1 each side) for footprints.
-    const int tx0 = wet.min_x - 1, tx1 = wet.max_x + 1, ty0 = y0 - 1, ty1 = y1 + 1;
-    const int tw = wet.empty() ? 0 : tx1 - tx0 + 1;
-    std::vector<DropSample>& traced = band_buffers.local();
-    traced.clear();
-    if (!wet.empty() && !(y1 < wet.min_y - 1 || y0 > wet.max_y + 1)) {
-      traced.resize(static_cast<std::size_t>(tw) * (ty1 - ty0 + 1));
-      for (int y = ty0; y <= ty1; ++y) {
-        for (int x = tx0; x <= tx1; ++x) {
-          DropSample& s = traced[static_cast<std::size_t>(y - ty0) * tw + (x - tx0)];
-          if (contains(wet, x, y)) {
-            s = optics.trace(x - disp.min_x + 0.5, y - disp.min_y + 0.5);
-          } else {
-            s.sample_px = Vec2(x - disp.min_x + 0.5, y - disp.min_y + 0.5);
-          }
-        }
-      }
-    }
-    auto trace_at = [&](int x, int y) -> const DropSample& {
-      return traced[static_cast<std::size_t>(y - ty0) * tw + (x - tx0)];
-    };
-    long band_wet = 0;
-    static const float kZero[4] = {0, 0, 0, 0};
-    for (int y = y0; y <= y1; ++y) {
-      for (int x = out_win.min_x; x <= out_win.max_x; ++x) {
-        const float* base = contains(plate.data_window, x, y) ? plate.pixel(x, y) : kZero;
-        float* out = result.beauty.pixel(x, y);
-        const double px = x - disp.min_x + 0.5, py = y - disp.min_y + 0.5;
-        float* st = layers.stmap
-                        ? result.stmap.data() +
-                              (static_cast<std::size_t>(y - out_win.min_y) * box_width(out_win) +
-                               (x - out_win.min_x)) *
-                                  2
-                        : nullptr;
-        if (st) {
-          st[0] = static_cast<float>(px * inv_w);
-          st[1] = static_cast<float>(1.0 - py * inv_h);
-        }
-        if (!contains(shade_win, x, y)) {
-          std::copy(base, base + 4, out);
-          continue;
-        }
-        const bool traced_here = contains(wet, x, y) && !traced.empty();
-        DropSample none;
-        none.sample_px = Vec2(px, py);
-        const DropSample& s = traced_here ? trace_at(x, y) : none;
-        const WaterTexel& w = s.water;
-        // Background: the plate through the wet film and the fog.
-        std::array<float, 4> bg{base[0], base[1], base[2], base[3]};
-        Vec2 film_px(px, py);
-        if (w.wetness > 0 && (look.film_blur_px > 0 || look.film_distort_px > 0)) {
-          const Vec2 v = to_virtual.apply(Vec2(px, py));
-          const Vec2 pane = geometry.pixel_to_pane(v.x, v.y);
-          const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
-          film_px += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
-          bg = mip->filtered(film_px.x + disp.min_x, film_px.y + disp.min_y,
-                             1.0 + look.film_blur_px * w.wetness);
-        }
-        if (fog) {
-          const float f =
-              static_cast<float>(look.fog) * (1.0f - std::min(1.0f, w.coverage + w.wetness));
-          if (f > 0) {
-            const Rgba haze = mip->filtered(x + 0.5, y + 0.5, fog_blur_px);
-            for (int k = 0; k < 4; ++k) {
-              const float fc = haze[k] * (1 - kFogScatter) + mean[k] * kFogScatter;
-              bg[k] = bg[k] * (1 - f) + fc * f;
-            }
-          }
-        }
-        if (st) {
-          st[0] = static_cast<float>(film_px.x * inv_w);
-          st[1] = static_cast<float>(1.0 - film_px.y * inv_h);
-        }
-        const float a = w.coverage;
-        if (!(a > 0)) {
-          std::copy(bg.begin(), bg.end(), out);
-          if (defocus) std::fill(drops_buf.pixel(x, y), drops_buf.pixel(x, y) + 4, 0.0f);
-          continue;
-        }
-        ++band_wet;
-        // The drop: the plate where the ray lands, filtered over the footprint of the pixel.
-        double fp = 1.0;
-        for (const auto& [dx, dy] :
-             {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-          const DropSample& nb = trace_at(x + dx, y + dy);
-          if (nb.wet) {
-            fp = std::max(fp, std::max(std::abs(nb.sample_px.x - s.sample_px.x),
-                                       std::abs(nb.sample_px.y - s.sample_px.y)));
-          }
-        }
-        fp = std::min(fp, kMaxFootprintPx);
-        const Rgba seen = s.transmittance > 0 ? mip->filtered(s.sample_px.x + disp.min_x,
-                                                              s.sample_px.y + disp.min_y, fp)
-                                              : Rgba{0, 0, 0, base[3]};
-        const std::array<float, 3> env_rgb =
-            look.environment ? look.environment->lookup(s.reflected) : look.environment_rgb;
-        float c[4];
-        for (int k = 0; k < 3; ++k) {
-          float tint = 1.0f;
-          if (look.tint)
-            tint = std::pow((*look.tint)[static_cast<std::size_t>(k)], s.thickness_m * 1e3f);
-          c[k] = finite_or_zero(seen[k] * s.transmittance * tint + s.reflectance * env_rgb[k] +
-                                s.highlight * static_cast<float>(look.highlight_intensity));
-        }
-        c[3] = finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]);
-        if (st && a >= 0.5f) {
-          // Where no light gets through (total internal reflection) the map points outside the
-          // image, which STMap tools read as black: the dark rim.
-          const bool dark = !(s.transmittance > 0);
-          st[0] = dark ? -1.0f : static_cast<float>(s.sample_px.x * inv_w);
-          st[1] = dark ? -1.0f : static_cast<float>(1.0 - s.sample_px.y * inv_h);
-        }
-        if (defocus) {
-          float* d = drops_buf.pixel(x, y);
-          for (int k = 0; k < 3; ++k) d[k] = a * c[k];
-          d[3] = a;
-          // Keep the drop's own alpha for the beauty: stored with the background below.
-          for (int k = 0; k < 4; ++k) out[k] = bg[k];
-          out[3] = bg[3] * (1 - a) + a * c[3];
-        } else {
-          for (int k = 0; k < 4; ++k) out[k] = a * c[k] + (1 - a) * bg[k];
-          if (layers.drops) {
-            float* d = drops_buf.pixel(x, y);
-            for (int k = 0; k < 3; ++k) d[k] = a * c[k];
-            d[3] = a;
-          }
-        }
-        if (layers.trails) {
-          float* t = result.trails.pixel(x, y);
-          const float ta = a * w.trail;
-          for (int k = 0; k < 3; ++k) t[k] = ta * c[k];
-          t[3] = ta;
-        }
-      }
-    }
-    wet_pixels += band_wet;
+    const int y0 = f.out_win.min_y + band * kBandRows;
+    const int y1 = std::min(f.out_win.max_y, y0 + kBandRows - 1);
+    wet_pixels += shade_band(f, y0, y1, band_buffers.local());
   });
   result.wet_pixels = wet_pixels.load();
-
-  if (defocus) {
-    defocus_blur(drops_buf, coc);
-    if (layers.trails) defocus_blur(result.trails, coc);
-    tbb::parallel_for(out_win.min_y, out_win.max_y + 1, [&](int y) {
-      for (int x = out_win.min_x; x <= out_win.max_x; ++x) {
-        const float* d = drops_buf.pixel(x, y);
-        float* out = result.beauty.pixel(x, y);
-        for (int k = 0; k < 3; ++k) out[k] = d[k] + (1 - d[3]) * out[k];
-      }
-    });
-  }
+  if (f.defocus) defocus_drops(f, f.coc_px);
   if (layers.drops) result.drops = std::move(drops_buf);
   return result;
 }

@@ -6,7 +6,8 @@
 /// trails-only premultiplied RGBA, and the STMap of the refraction in Nuke's convention).
 ///
 /// The plate comes in premultiplied (as OpenEXR stores it) and in the working space; colour
-/// conversion and un/re-premultiplication around it are the caller's (comp_pipeline.h).
+/// conversion and un/re-premultiplication around it are the caller's (comp_job.h, with
+/// premultiplied_color.h).
 #pragma once
 
 #include <array>
@@ -14,11 +15,11 @@
 #include <optional>
 #include <vector>
 
-#include "rivulet/comp/drop_optics.h"
 #include "rivulet/comp/environment_map.h"
-#include "rivulet/comp/homography.h"
+#include "rivulet/comp/image/homography.h"
+#include "rivulet/comp/image/pixel_boxes.h"
+#include "rivulet/comp/optics/drop_optics.h"
 #include "rivulet/comp/pane_geometry.h"
-#include "rivulet/comp/pixel_boxes.h"
 #include "rivulet/comp/water_field.h"
 
 namespace rivulet::comp {

@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "rivulet/comp/homography.h"
+#include "rivulet/comp/image/homography.h"
 
 namespace rivulet::comp {
 

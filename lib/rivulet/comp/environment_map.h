@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "rivulet/comp/optics.h"
+#include "rivulet/comp/optics/optics.h"
 #include "rivulet/io/plate.h"
 
 namespace rivulet::comp {

@@ -11,7 +11,7 @@
 
 #include <Imath/ImathVec.h>
 
-#include "rivulet/comp/optics.h"
+#include "rivulet/comp/optics/optics.h"
 #include "rivulet/field/aov_frame.h"
 
 namespace rivulet::comp {

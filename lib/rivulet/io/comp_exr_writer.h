@@ -1,0 +1,34 @@
+/// @file comp_exr_writer.h
+/// @brief The channels of one comp frame (DESIGN.md "Compositing" step 8) as an OpenEXR file,
+/// through exr_image_writer.h: R, G, B (and A) plus the requested layers with Nuke's channel
+/// names (`drops.R` ... `drops.A`, `trails.*`, `stmap.R`, `stmap.G`), over the beauty's display
+/// and data windows.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rivulet/io/exr_image_writer.h"
+#include "rivulet/io/plate.h"
+
+namespace rivulet::io {
+
+/// The images of a comp frame. Every image covers the beauty's data window.
+struct CompImages {
+  const Plate* beauty = nullptr;              ///< premultiplied RGBA; required
+  const Plate* drops = nullptr;               ///< the drops-only layer, when wanted
+  const Plate* trails = nullptr;              ///< the trails-only layer, when wanted
+  const std::vector<float>* stmap = nullptr;  ///< s, t per pixel, when wanted (always float)
+};
+
+struct CompExrOptions {
+  bool alpha = true;  ///< write the beauty's A (the layers always have theirs)
+  bool half = true;   ///< colour channels as half (stmap is always float)
+};
+
+/// Writes `images` to `path` with `metadata` (the plate's, the output colour space, the command
+/// line). Throws IoError naming the path.
+void write_comp_exr(const std::string& path, const CompImages& images, const ExrMetadata& metadata,
+                    const CompExrOptions& options);
+
+}  // namespace rivulet::io
