@@ -74,7 +74,7 @@ TEST_F(ExrImageWriterTest, ValuesWindowsTypesAndMetadataReadBack) {
   EXPECT_EQ(h.channels().findChannel("G")->type, Imf::HALF);
   EXPECT_EQ(h.channels().findChannel("st.t")->type, Imf::FLOAT);
   EXPECT_EQ(h.typedAttribute<Imf::StringAttribute>("owner").value(), "plate");
-  EXPECT_EQ(h.findAttribute("chromaticities"), nullptr);
+  EXPECT_TRUE(h.find("chromaticities") == h.end());
   EXPECT_EQ(h.typedAttribute<Imf::StringAttribute>("oiio:ColorSpace").value(), "ACEScg");
   EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("rivulet/frame").value(), 1001);
   ASSERT_TRUE(Imf::hasFramesPerSecond(h));
