@@ -13,6 +13,7 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "rivulet/core/error.h"
 #include "temp_dir_fixture.h"
 
@@ -92,13 +93,10 @@ TEST_F(CompExrWriterTest, ALayerOfTheWrongSizeIsNamed) {
   const Plate beauty = rgba_image(0.0f);
   const std::vector<float> stmap(3);
   const std::string path = (dir / "bad.exr").string();
-  try {
-    write_comp_exr(path, {&beauty, nullptr, nullptr, &stmap}, ExrMetadata{}, CompExrOptions{});
-    FAIL() << "expected IoError";
-  } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "cannot write '" + path + "': the stmap layer has 3 values, expected 16");
-  }
+  EXPECT_EQ(test::error_text<IoError>([&] {
+              write_comp_exr(path, {&beauty, nullptr, nullptr, &stmap}, {}, CompExrOptions{});
+            }),
+            "cannot write '" + path + "': the stmap layer has 3 values, expected 16");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <openvdb/io/File.h>
 #include <openvdb/tools/LevelSetSphere.h>
 
+#include "error_text.h"
 #include "rivulet/core/error.h"
 #include "temp_dir_fixture.h"
 
@@ -23,12 +24,7 @@ class DropletsVdbTest : public TempDirTest {
     return p;
   }
   static std::string error_of(const std::string& path) {
-    try {
-      read_droplets_grid(path);
-    } catch (const IoError& e) {
-      return e.what();
-    }
-    return "no error";
+    return test::error_text<IoError>([&] { read_droplets_grid(path); });
   }
 };
 

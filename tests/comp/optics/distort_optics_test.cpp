@@ -71,7 +71,7 @@ TEST(DistortOptics, ConstantSlopeMovesTheLookupByThePrismDeviation) {
 
 TEST(DistortOptics, LensOffsetHasTheSignOfRefraction) {
   Scene s;
-  add_cap(s.water, 0.02, 0.01, 0.004, 40, field::DropsFace::Far);
+  add_cap(s.water, 0.02, 0.01, 0.004, 40, sim::DropsSide::Far);
   const DistortOptics distort(OpticsContext{s.geometry, s.water, s.settings});
   const RefractOptics refract(OpticsContext{s.geometry, s.water, s.settings});
   for (const double px : {92.5, 107.5}) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "comp/comp_fixtures.h"
+#include "error_text.h"
 #include "rivulet/core/error.h"
 
 namespace rivulet::comp {
@@ -20,14 +21,10 @@ const PaneGeometry& geometry() {
 }
 
 TEST(DropOptics, ModeNamesAndTheMessageForAnUnknownOne) {
-  EXPECT_EQ(parse_comp_mode("distort"), CompMode::distort);
-  EXPECT_EQ(parse_comp_mode("raytrace"), CompMode::raytrace);
-  try {
-    parse_comp_mode("bend");
-    FAIL() << "expected ValueError";
-  } catch (const ValueError& e) {
-    EXPECT_STREQ(e.what(), "--mode 'bend' is not one of: distort, refract, raytrace");
-  }
+  EXPECT_EQ(parse_comp_mode("distort"), CompMode::Distort);
+  EXPECT_EQ(parse_comp_mode("raytrace"), CompMode::Raytrace);
+  EXPECT_EQ(test::error_text<ValueError>([] { parse_comp_mode("bend"); }),
+            "--mode 'bend' is not one of: distort, refract, raytrace");
 }
 
 TEST(DropOptics, CameraRayMeetsTheNearFaceUnderThePixelAndProjectsBack) {
@@ -66,16 +63,10 @@ TEST(DropOptics, LeavingWaterFollowsSnellAndTotalReflectionKeepsTheRay) {
 TEST(DropOptics, TheFactoryMakesTheAnalyticModesAndRefusesRaytrace) {
   const WaterField water(200, 100, 0.04, 0.02);
   const OpticsContext context{geometry(), water, {}};
-  EXPECT_NE(make_drop_optics(CompMode::refract, context), nullptr);
-  EXPECT_NE(make_drop_optics(CompMode::distort, context), nullptr);
-  try {
-    make_drop_optics(CompMode::raytrace, context);
-    FAIL() << "expected ValueError";
-  } catch (const ValueError& e) {
-    EXPECT_STREQ(
-        e.what(),
-        "--mode raytrace needs the droplets level set (--vdb): it is traced by RaytraceOptics");
-  }
+  EXPECT_NE(make_drop_optics(CompMode::Refract, context), nullptr);
+  EXPECT_NE(make_drop_optics(CompMode::Distort, context), nullptr);
+  EXPECT_EQ(test::error_text<ValueError>([&] { make_drop_optics(CompMode::Raytrace, context); }),
+            "--mode raytrace needs the droplets level set of the sim (--vdb)");
 }
 
 }  // namespace
