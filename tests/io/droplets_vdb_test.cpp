@@ -35,7 +35,7 @@ TEST_F(DropletsVdbTest, ReadsTheLevelSetWithItsValues) {
   const openvdb::FloatGrid::Ptr grid = read_droplets_grid(p);
   ASSERT_TRUE(grid);
   EXPECT_EQ(grid->getGridClass(), openvdb::GRID_LEVEL_SET);
-  EXPECT_DOUBLE_EQ(grid->voxelSize()[0], 0.05);
+  EXPECT_NEAR(grid->voxelSize()[0], 0.05, 1e-9);  // stored as a float
   // On the surface 0, one voxel (0.05) inside -0.05: the sphere's signed distance.
   const auto acc = grid->getConstAccessor();
   EXPECT_NEAR(acc.getValue(openvdb::Coord(10, 0, 0)), 0.0f, 1e-4);
