@@ -14,11 +14,11 @@
 #include <optional>
 #include <vector>
 
-#include "rivulet/comp/drop_optics.h"
 #include "rivulet/comp/environment_map.h"
-#include "rivulet/comp/homography.h"
+#include "rivulet/comp/image/homography.h"
+#include "rivulet/comp/image/pixel_boxes.h"
+#include "rivulet/comp/optics/drop_optics.h"
 #include "rivulet/comp/pane_geometry.h"
-#include "rivulet/comp/pixel_boxes.h"
 #include "rivulet/comp/water_field.h"
 
 namespace rivulet::comp {
