@@ -9,7 +9,7 @@
 #include "effect_params.h"
 #include "host_image.h"
 #include "host_suites.h"
-#include "rivulet/comp/pixel_boxes.h"
+#include "rivulet/comp/image/pixel_boxes.h"
 #include "rivulet/comp/plate_comp.h"
 
 namespace rivulet::ofx {

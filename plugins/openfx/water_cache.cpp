@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 
 #include "rivulet/comp/comp_job.h"
-#include "rivulet/comp/droplets_vdb.h"
 #include "rivulet/comp/plate_comp.h"
 #include "rivulet/comp/premultiplied_color.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
+#include "rivulet/io/droplets_vdb.h"
 #include "rivulet/io/plate_reader.h"
 
 namespace rivulet::ofx {
@@ -99,7 +99,7 @@ FrameInputs WaterCache::inputs(const EffectParams& params, int frame) {
       if (!fs::exists(vdb)) {
         throw FrameError(fmt::format("VDB frame {} is missing: '{}' does not exist", frame, vdb));
       }
-      in.mesh = comp::droplet_mesh_for(*comp::read_droplets_grid(vdb), in.history.back()->header);
+      in.mesh = comp::droplet_mesh_for(*io::read_droplets_grid(vdb), in.history.back()->header);
       remember(meshes_, mesh_order_, vdb, in.mesh, kMaxMeshes);
     }
   }

@@ -113,7 +113,7 @@ TEST(ExrPlateReader, BeachballUnknownViewAndNonColourLayerListWhatExists) {
     EXPECT_THAT(e.what(), HasSubstr("no view 'centre'; its views: 'right', 'left'"));
     EXPECT_THAT(e.what(), HasSubstr("singlepart.0001.exr"));
   }
-  options.selection = {"disparityL", ""};
+  options.selection = {"disparityL", "", ""};
   try {
     read_plate(path, options);
     FAIL();
@@ -172,7 +172,7 @@ TEST(ExrPlateReader, MultiPartViewsAndPartNamedLayers) {
   PlateReadOptions options;
   options.selection.view = "right";
   EXPECT_FLOAT_EQ(read_plate(path, options).pixel(2, 2)[1], 0.2f);
-  options.selection = {"matte", ""};
+  options.selection = {"matte", "", ""};
   EXPECT_FLOAT_EQ(read_plate(path, options).pixel(2, 2)[2], 0.3f);
 }
 

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "rivulet/comp/pixel_boxes.h"
-#include "rivulet/comp/raytrace_optics.h"
+#include "rivulet/comp/image/pixel_boxes.h"
+#include "rivulet/comp/optics/raytrace_optics.h"
 #include "rivulet/core/error.h"
 
 namespace rivulet::comp {

@@ -17,8 +17,8 @@
 
 #include "rivulet/color/color_system.h"
 #include "rivulet/comp/compositor.h"
-#include "rivulet/comp/drop_optics.h"
-#include "rivulet/comp/droplet_mesh.h"
+#include "rivulet/comp/optics/drop_optics.h"
+#include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/comp/pane_geometry.h"
 #include "rivulet/comp/premultiplied_color.h"
 #include "rivulet/comp/trails.h"
