@@ -1,4 +1,4 @@
-# The OpenFX image effect (docs/openfx.md): a MODULE library laid out as an OFX bundle,
+# The OpenFX image effect (docs/plugins.md): a MODULE library laid out as an OFX bundle,
 # rivulet.ofx.bundle/Contents/Linux-x86-64/rivulet.ofx, in the build tree and at install.
 if(NOT RIVULET_BUILD_PLUGINS)
   return()

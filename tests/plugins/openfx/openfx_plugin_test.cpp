@@ -521,7 +521,7 @@ TEST_F(OpenFxPluginTest, RaytraceEqualsTheCliAndNamesABadVdb) {
       << damaged.persistent_message;
 }
 
-// The frame docs/openfx.md shows: 40 drops of 5-120 uL over the test plate at 480 x 240,
+// The frame docs/plugins.md shows: 40 drops of 5-120 uL over the test plate at 480 x 240,
 // rendered through the test host. Run on purpose with RIVULET_OFX_DOC_FRAME=out.exr and
 // --gtest_also_run_disabled_tests.
 TEST_F(OpenFxPluginTest, DISABLED_DocumentationFrame) {
