@@ -70,5 +70,27 @@ TEST(Splash, TheSimulationsWaterIsTheSameWithSplashes) {
   EXPECT_GT(with.emitted_count, without.emitted_count + 100);  // satellites
 }
 
+// A flat pane (no running) under heavy rain: satellites thrown past an edge stay with their drop,
+// so every drop stays on the glass, and the splash conserves the water.
+TEST(Splash, NoSatelliteLandsOffThePane) {
+  SimParams p;
+  p.pane = {0.02, 0.02, 0, DropsSide::Far, 0.005};
+  p.rain.rate_mm_h = core::Animated(200.0);
+  p.rain.min_diameter_m = 2e-3;
+  p.rain.max_diameter_m = 4e-3;
+  p.environment.humidity = 1.0;
+  Simulation sim(p);
+  for (int f = 0; f < 24; ++f) {
+    sim.step_frame();
+    for (const Droplet& d : sim.drops()) {
+      ASSERT_GE(d.x_m, 0.0) << "frame " << f;
+      ASSERT_LE(d.x_m, 0.02) << "frame " << f;
+      ASSERT_GE(d.y_m, 0.0) << "frame " << f;
+      ASSERT_LE(d.y_m, 0.02) << "frame " << f;
+    }
+  }
+  EXPECT_GT(sim.budget().emitted_count, 0u);
+}
+
 }  // namespace
 }  // namespace rivulet::sim

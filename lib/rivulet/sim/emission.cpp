@@ -112,8 +112,19 @@ void Simulation::add_raindrop(double x, double y, double diameter_m, std::uint64
     count = splash_pieces(diameter_m, std::abs(dot(u, geometry.normal)), u.x, u.y,
                           params_.retire.min_volume_m3, rng, pieces);
   }
+  // A satellite that would land past the pane's edge stays with the drop: only water on the
+  // glass is simulated, and the splash conserves it.
+  const double w = params_.pane.width_m, h = params_.pane.height_m;
+  for (int k = 1; k < count; ++k) {
+    const double sx = x + pieces[k].dx_m, sy = y + pieces[k].dy_m;
+    if (sx < 0 || sx > w || sy < 0 || sy > h) {
+      pieces[0].volume_m3 += pieces[k].volume_m3;
+      pieces[k].volume_m3 = 0;
+    }
+  }
   for (int k = 0; k < count; ++k) {
-    add_drop(x + pieces[k].dx_m, y + pieces[k].dy_m, pieces[k].volume_m3, 0, 0);
+    if (pieces[k].volume_m3 > 0)
+      add_drop(x + pieces[k].dx_m, y + pieces[k].dy_m, pieces[k].volume_m3, 0, 0);
   }
 }
 
