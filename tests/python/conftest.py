@@ -19,7 +19,7 @@ SOURCE_DIR = os.environ.get(
 # them running and merging, in every frame.
 SMALL_CONFIG = """extends: aged-window
 seed: 7
-rain: { rate_mm_h: 200 }
+rain: { rate_mm_h: 500 }
 time: { preroll_s: 2 }
 pane: { width_m: 0.08, height_m: 0.06 }
 """

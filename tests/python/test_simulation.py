@@ -1,6 +1,7 @@
 # The module's simulation against the CLI's outputs for the same config: drops equal
 # `rivulet sim --points` frame by frame (ids and flags exactly, numbers to the CSV's nine
 # decimals), and AOVs equal `rivulet sim --aov` (read back with OpenImageIO, not with rivulet).
+import math
 import csv
 
 import numpy as np
@@ -110,4 +111,11 @@ def test_write_vdb_has_the_droplets_level_set(tmp_path, small_config):
     # band's voxels lie between a cap's height (< 5 mm) below it and 3 voxels above it
     lo, hi = (grid.transform.indexToWorld(c) for c in grid.evalActiveVoxelBoundingBox())
     assert -0.005 - 0.005 < lo[2] < -0.005 and -0.005 < hi[2] <= -0.005 + 3.5 * 0.5e-3
-    assert -3.5 * 0.5e-3 <= lo[0] and hi[0] <= 0.08 + 0.01
+    # across the pane the band reaches no further than the widest cap could: a spherical cap of
+    # volume V at the preset's receding angle of at least 15 degrees has a base radius below
+    # (3 V / (pi f))^(1/3), f = (2 - 3 cos t + cos^3 t) / sin^3 t = 0.196 at 15 degrees
+    drops = sim.drops()
+    reach = (3 * drops["volume_ul"] * 1e-9 / (math.pi * 0.196)) ** (1 / 3)
+    band = 3.5 * 0.5e-3
+    assert (drops["x_m"] - reach).min() - band <= lo[0]
+    assert hi[0] <= (drops["x_m"] + reach).max() + band

@@ -36,7 +36,10 @@ def config_yaml(settings, pane, scene):
         f"tilt_deg: {pane.tilt_deg!r}, drops_side: {pane.drops_side}, "
         f"glass_thickness_mm: {settings.glass_thickness_mm!r} }}",
         f"rain: {{ rate_mm_h: {settings.rain_mm_h!r} }}",
-        f"wind: {{ vector_m_s: [{settings.wind_m_s[0]!r}, {settings.wind_m_s[1]!r}] }}",
+        # still air: the rain falls straight down onto the scene's pane, whatever breeze the
+        # preset sets for its own window (its air velocity is in that window's camera frame)
+        f"wind: {{ vector_m_s: [{settings.wind_m_s[0]!r}, {settings.wind_m_s[1]!r}], "
+        "air_m_s: [0.0, 0.0, 0.0] }",
         "",
     ])
 
