@@ -16,8 +16,8 @@
 
 #include "effect_params.h"
 #include "rivulet/color/color_system.h"
-#include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/comp/environment_map.h"
+#include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/io/aov_reader.h"
 
 namespace rivulet::ofx {
