@@ -1,6 +1,6 @@
 # The OpenFX plug-in through the project's own test host: the bundle is dlopened as a host
 # would, and its frames are compared with `rivulet comp`'s.
-add_executable(rivulet_openfx_tests ofx_test_host.cpp ofx_test_properties.cpp
+add_executable(rivulet_openfx_tests ofx_test_host.cpp ofx_test_buffer.cpp ofx_test_properties.cpp
                openfx_plugin_test.cpp)
 target_include_directories(rivulet_openfx_tests PRIVATE
   "${PROJECT_SOURCE_DIR}/plugins/openfx" "${PROJECT_SOURCE_DIR}/tests")
