@@ -8,6 +8,7 @@ option(RIVULET_BUILD_PLUGINS "Build the host plugins in plugins/ (OpenFX, Blende
 option(RIVULET_BUILD_PYTHON "Build the Python module in plugins/python" ON)
 option(RIVULET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIVULET_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
+option(RIVULET_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang; ASan+UBSan)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,6 +35,15 @@ if(RIVULET_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(RIVULET_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RIVULET_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Where the installed project config and presets live; the build tree uses the source copies.
 set(RIVULET_SOURCE_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/config")
 set(RIVULET_INSTALL_CONFIG_DIR "${CMAKE_INSTALL_PREFIX}/share/rivulet/config")
@@ -50,6 +60,9 @@ if(RIVULET_BUILD_TESTS)
 endif()
 if(RIVULET_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
+endif()
+if(RIVULET_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(DIRECTORY config/ DESTINATION share/rivulet/config)

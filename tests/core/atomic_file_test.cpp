@@ -4,6 +4,7 @@
 #include "rivulet/core/atomic_file.h"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -118,6 +119,66 @@ TEST_F(AtomicFileTest, UncommittedTemporaryIsRemoved) {
     EXPECT_TRUE(fs::exists(file.temp_path()));
   }
   EXPECT_TRUE(names().empty());
+}
+
+TEST_F(AtomicFileTest, ASymlinkIsWrittenThroughToItsTarget) {
+  const fs::path real = dir_ / "real.json", link = dir_ / "link.json";
+  write_file_atomically(real.string(), "keep");
+  fs::create_symlink("real.json", link);  // relative, read from the link's folder
+  write_file_atomically(link.string(), "new");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read(real), "new");
+  EXPECT_EQ(names(), (std::vector<std::string>{"link.json", "real.json"}));
+  const fs::path dangling = dir_ / "to-be.json";
+  fs::create_symlink(dir_ / "made.json", dangling);
+  write_file_atomically(dangling.string(), "made");
+  EXPECT_TRUE(fs::is_symlink(dangling));
+  EXPECT_EQ(read(dir_ / "made.json"), "made");
+}
+
+TEST_F(AtomicFileTest, AFifoOrDeviceIsNeverReplaced) {
+  const std::string fifo = (dir_ / "pipe.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    write_file_atomically(fifo, "x");
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write '" + fifo + "': it is a FIFO, not a regular file");
+  }
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  const fs::path link = dir_ / "null.json";
+  fs::create_symlink("/dev/null", link);
+  try {
+    write_file_atomically(link.string(), "x");
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write '/dev/null' (the target of the link '" +
+                                         link.string() + "'): it is a device, not a regular file");
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(names(), (std::vector<std::string>{"null.json", "pipe.json"}));
+}
+
+TEST_F(AtomicFileTest, SigtermAndSigintRemoveTheTemporariesOfTheProcess) {
+  for (int signal_number : {SIGTERM, SIGINT}) {
+    const std::string path = (dir_ / "frame.exr").string();
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      install_signal_cleanup();
+      AtomicFile first(path), second((dir_ / "other.exr").string());
+      std::ofstream(first.temp_path()) << "half";
+      std::ofstream(second.temp_path()) << "half";
+      ::raise(signal_number);
+      _exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the child ends by the signal, as without the handler";
+    EXPECT_EQ(WTERMSIG(status), signal_number);
+    EXPECT_TRUE(names().empty()) << names().front();
+  }
 }
 
 TEST_F(AtomicFileTest, AtomicFileNamesAMissingFolder) {

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "config_test_util.h"
@@ -165,6 +166,64 @@ TEST(ConfigLoad, PresetDirsFromEnvironmentComeFirst) {
   EXPECT_EQ(dirs[0], "/a");
   EXPECT_EQ(dirs[1], "/b");
   EXPECT_EQ(dirs[2], std::string(RIVULET_SOURCE_DIR) + "/config/presets");
+}
+
+TEST(ConfigExtends, AChainDeeperThanTheBoundIsAnErrorNotACrash) {
+  TempDir dir;
+  for (int i = 0; i < 40; ++i) {
+    dir.write(fmt::format("c{}.yaml", i), fmt::format("extends: c{}.yaml\n", i + 1));
+  }
+  dir.write("c40.yaml", "seed: 3\n");
+  EXPECT_EQ(what_of([&] { Config::load_file(dir.str() + "/c0.yaml", {}); }),
+            dir.str() + "/c31.yaml:1:10: extends: '" + dir.str() +
+                "/c32.yaml' is more than 32 files deep (from c0.yaml)");
+  // 32 files deep is allowed.
+  dir.write("c31.yaml", "seed: 4\n");
+  EXPECT_EQ(Config::load_file(dir.str() + "/c0.yaml", {}).root().find("seed")->text(), "4");
+}
+
+TEST(ConfigExtends, AFileNamedManyTimesIsLoadedOnce) {
+  // 30 levels of `extends: [a, a]` name the last file 2^30 times; loaded once each, it is instant.
+  TempDir dir;
+  for (int i = 0; i < 30; ++i) {
+    dir.write(fmt::format("l{}.yaml", i), fmt::format("extends: [l{0}.yaml, l{0}.yaml]\n", i + 1));
+  }
+  dir.write("l30.yaml", "pane: {tilt_deg: 12}\n");
+  const Config config = Config::load_file(dir.str() + "/l0.yaml", {});
+  EXPECT_DOUBLE_EQ(test_schema().resolve(config).number("pane.tilt_deg"), 12.0);
+  EXPECT_EQ(config.location("pane.tilt_deg").str(), dir.str() + "/l30.yaml:1:18");
+}
+
+TEST(ConfigExtends, NonRegularFilesAreRefusedBeforeTheyAreRead) {
+  EXPECT_EQ(what_of([] { Config::load_string("extends: /dev/zero\n", "c.yaml", {}); }),
+            "cannot read config file '/dev/zero': it is not a regular file (c.yaml:1:10)");
+  EXPECT_EQ(what_of([] { Config::load_file("/dev/zero", {}); }),
+            "cannot read config file '/dev/zero': it is not a regular file");
+}
+
+TEST(ConfigExtends, AnExtendedFileThatIsNoConfigIsNamedNotPrinted) {
+  TempDir dir;
+  const std::string passwd = dir.write(
+      "passwd",
+      "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n");
+  const std::string text =
+      what_of([&] { Config::load_string("extends: " + passwd + "\n", "c.yaml", {}); });
+  EXPECT_EQ(text.find("daemon"), std::string::npos) << text;
+  EXPECT_EQ(text.find("/bin/bash"), std::string::npos) << text;
+  EXPECT_NE(text.find(passwd), std::string::npos) << text;
+}
+
+TEST(ConfigYaml, NestingIsBoundedWithALocation) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(what_of([&] { Config::load_string("drops: " + deep + "\n", "c.yaml", {}); }),
+            "c.yaml:1:71: lists and maps nested more than 64 deep");
+}
+
+TEST(ConfigYaml, ALongBadValueIsCutInTheMessage) {
+  const std::string value(100000, '7');
+  const std::string text = error_of("pane: {drops_side: " + value + "}\n");
+  EXPECT_LT(text.size(), 400u) << text.substr(0, 400);
+  EXPECT_NE(text.find("(100000 bytes)"), std::string::npos) << text.substr(0, 400);
 }
 
 TEST(EditDistance, Levenshtein) {

@@ -3,6 +3,8 @@
 // place of an output, an unwritable folder, patterns expanded per frame, and the exact messages.
 #include "rivulet/core/output_check.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -84,6 +86,26 @@ TEST(OutputCheck, NoClobberRefusesAnExistingOutputAndOtherwiseItIsOverwritten) {
   files.output("--aov", FramePattern::parse(dir.str() + "/a.####.exr"), {1, 2});
   EXPECT_EQ(check_text(files, {true}), "--aov '" + out + "' exists and --no-clobber is given");
   EXPECT_EQ(check_text(files, {false}), "no error");
+}
+
+TEST(OutputCheck, NoClobberClaimsEachOutputSoThatASecondRunIsRefused) {
+  TempDir dir;
+  const std::string pattern = dir.str() + "/a.####.exr";
+  const std::string lock = no_clobber_lock_path(pattern);
+  EXPECT_EQ(lock, dir.str() + "/.a.####.exr.rivulet-lock");
+  // Another run holding the claim: flock() locks belong to an open file, so this open is as
+  // foreign to check() as another process's.
+  const int other = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(other, 0);
+  ASSERT_EQ(::flock(other, LOCK_EX | LOCK_NB), 0);
+  RunFiles files;
+  files.output("--out", FramePattern::parse(pattern), {1, 2});
+  EXPECT_EQ(check_text(files, {true}),
+            "--out '" + pattern + "' is being written by another run (--no-clobber)");
+  EXPECT_EQ(check_text(files, {false}), "no error");  // overwriting runs do not claim
+  ::close(other);
+  EXPECT_EQ(check_text(files, {true}), "no error");  // let go: this run claims it
+  EXPECT_EQ(check_text(files, {true}), "no error");  // a second check of the same run
 }
 
 TEST(OutputCheck, AFolderOrFifoInThePlaceOfAnOutputIsRefused) {

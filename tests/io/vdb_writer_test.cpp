@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "full_disk.h"
 #include "rivulet/core/error.h"
 #include "temp_dir_fixture.h"
 
@@ -137,6 +138,23 @@ TEST_F(VdbWriterTest, PyopenvdbReadsTheSignedDistanceOnBothFaces) {
     const Output out = run_shell(cmd.str());
     EXPECT_EQ(out.status, 0) << side << ": " << out.text;
     EXPECT_NE(out.text.find("droplets level set"), std::string::npos) << out.text;
+  }
+}
+
+TEST_F(VdbWriterTest, AFullDiskIsAnIoErrorAndLeavesNoFileUnderTheFinalName) {
+  const test::FullDisk disk(256);
+  if (!disk.ok()) GTEST_SKIP() << disk.why();
+  disk.fill();
+  const std::string path = disk.path("d.0001.vdb");
+  try {
+    write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Far));
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write VDB '" + path + "': No space left on device");
+  }
+  EXPECT_FALSE(fs::exists(path));
+  for (const auto& entry : fs::directory_iterator(disk.path(""))) {
+    EXPECT_EQ(entry.path().filename(), ".filler") << "a temporary was left: " << entry.path();
   }
 }
 

@@ -3,10 +3,13 @@
 // and value kept for error messages. Validation against a Schema is in config_schema.cpp.
 #include "rivulet/core/config.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -45,10 +48,13 @@ void merge_maps(ConfigNode& dst, ConfigNode&& src) {
   }
 }
 
+// A config file is a regular file: a folder, FIFO or device (/dev/zero) is refused before it is
+// read, so a read never runs without end.
 std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    throw ConfigError(fmt::format("cannot read config file '{}': it is a folder", path));
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw ConfigError(fmt::format("cannot read config file '{}': it is {}", path,
+                                  S_ISDIR(st.st_mode) ? "a folder" : "not a regular file"));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(fmt::format("cannot read config file '{}'", path));
@@ -65,9 +71,12 @@ std::string prefix_of(const SourceLocation& where) {
 
 }  // namespace
 
-/// Loads config files, following `extends:` and refusing cycles.
+/// Loads config files, following `extends:`, each file once however often it is named, refusing
+/// cycles and chains deeper than kMaxExtendsDepth.
 class ConfigLoader {
  public:
+  static constexpr std::size_t kMaxExtendsDepth = 32;
+
   explicit ConfigLoader(std::vector<std::string> preset_dirs)
       : preset_dirs_(std::move(preset_dirs)) {}
 
@@ -81,6 +90,17 @@ class ConfigLoader {
       throw ConfigError(fmt::format("{}extends cycle: {}{}", prefix_of(included_from), chain,
                                     canonical.filename().string()));
     }
+    if (stack_.size() >= kMaxExtendsDepth) {
+      throw ConfigError(fmt::format("{}extends: '{}' is more than {} files deep (from {})",
+                                    prefix_of(included_from), path, kMaxExtendsDepth,
+                                    fs::path(stack_.front()).filename().string()));
+    }
+    if (const auto cached = loaded_.find(canonical.string()); cached != loaded_.end()) {
+      Config config;
+      config.root_ = cached->second;
+      config.files_ = files_;
+      return config;
+    }
     std::string text;
     try {
       text = read_text(path);
@@ -91,6 +111,7 @@ class ConfigLoader {
     stack_.push_back(canonical.string());
     Config config = load_text(text, path, canonical.parent_path().string());
     stack_.pop_back();
+    loaded_.emplace(canonical.string(), config.root_);
     return config;
   }
 
@@ -101,8 +122,10 @@ class ConfigLoader {
     if (root.is_null()) root = ConfigNode::map(root.mark());
     config.files_ = files_;
     if (!root.is_map()) {
+      // The kind only, never the text: an `extends:` may name any file (../../etc/passwd).
       throw ConfigError(fmt::format("{}a config must be a map of keys, got {}",
-                                    prefix_of(config.location_of(root.mark())), describe(root)));
+                                    prefix_of(config.location_of(root.mark())),
+                                    root.is_sequence() ? "a list" : "a single value"));
     }
     config.root_ = std::move(root);
 
@@ -175,6 +198,7 @@ class ConfigLoader {
   std::vector<std::string> preset_dirs_;
   std::vector<std::string> files_;
   std::vector<std::string> stack_;
+  std::map<std::string, ConfigNode> loaded_;  ///< canonical path -> the file's merged tree
 };
 
 Config Config::load_file(const std::string& path, const std::vector<std::string>& preset_dirs) {

@@ -272,6 +272,7 @@ class TreeBuilder {
   };
 
   static constexpr std::size_t kMaxAliasNodes = 1000000;
+  static constexpr std::size_t kMaxDepth = 64;  // a config nests 5 deep; 64 is for generators
 
   NodeMark mark_of(const yaml_mark_t& mark) const {
     return {file_, static_cast<int>(mark.line) + 1, static_cast<int>(mark.column) + 1};
@@ -365,6 +366,9 @@ class TreeBuilder {
   }
 
   void open(ConfigNode node, const yaml_char_t* anchor) {
+    if (stack_.size() >= kMaxDepth) {
+      fail(node.mark(), fmt::format("lists and maps nested more than {} deep", kMaxDepth));
+    }
     Frame frame;
     frame.node = std::move(node);
     frame.anchor = anchor_of(anchor);

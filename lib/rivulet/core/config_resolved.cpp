@@ -44,7 +44,15 @@ std::string describe(const ConfigNode& node) {
   if (node.is_null()) return "nothing";
   if (node.is_map()) return "a map";
   if (node.is_sequence()) return "a list";
-  return "'" + node.text() + "'";
+  return "'" + shown(node.text()) + "'";
+}
+
+std::string shown(const std::string& text) {
+  constexpr std::size_t kWhole = 64, kStart = 48;
+  if (text.size() <= kWhole) return text;
+  std::size_t cut = kStart;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
+  return fmt::format("{}… ({} bytes)", text.substr(0, cut), text.size());
 }
 
 const ConfigNode* get_path(const ConfigNode& root, const std::string& key) {

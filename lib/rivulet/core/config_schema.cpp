@@ -19,6 +19,7 @@ using config_detail::describe;
 using config_detail::format_number;
 using config_detail::join_key;
 using config_detail::set_path;
+using config_detail::shown;
 
 namespace {
 
@@ -210,7 +211,7 @@ class Resolver {
       throw_at(node.mark(), fmt::format("{}: expected a number, got {}", label, describe(node)));
     }
     if (*value < spec.min || *value > spec.max) {
-      throw_at(node.mark(), fmt::format("{} = {} is out of range {}", label, node.text(),
+      throw_at(node.mark(), fmt::format("{} = {} is out of range {}", label, shown(node.text()),
                                         range_text(spec.min, spec.max)));
     }
     return ConfigNode::scalar(format_number(*value));
@@ -324,7 +325,7 @@ class Resolver {
                    fmt::format("{}: expected an integer, got {}", key, describe(node)));
         }
         if (static_cast<double>(*value) < spec.min || static_cast<double>(*value) > spec.max) {
-          throw_at(node.mark(), fmt::format("{} = {} is out of range {}", key, node.text(),
+          throw_at(node.mark(), fmt::format("{} = {} is out of range {}", key, shown(node.text()),
                                             range_text(spec.min, spec.max)));
         }
         return ConfigNode::scalar(std::to_string(*value));
@@ -344,8 +345,8 @@ class Resolver {
         const std::string& value = node.text();
         if (!spec.choices.empty() &&
             std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end()) {
-          std::string message =
-              fmt::format("{} = '{}' is not one of: {}", key, value, fmt::join(spec.choices, ", "));
+          std::string message = fmt::format("{} = '{}' is not one of: {}", key, shown(value),
+                                            fmt::join(spec.choices, ", "));
           const std::string best = nearest_name(value, spec.choices);
           if (!best.empty()) message += fmt::format("; did you mean '{}'?", best);
           throw_at(node.mark(), message);

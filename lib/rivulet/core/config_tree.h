@@ -18,6 +18,9 @@ void set_path(ConfigNode& root, const std::string& key, ConfigNode value);
 std::string join_key(const std::string& prefix, const std::string& key);
 /// A node as error messages show it: 'text', a list, a map, or nothing.
 std::string describe(const ConfigNode& node);
+/// A value as messages echo it: whole up to 64 bytes, else its start and its size
+/// ("7777...7777… (100000 bytes)"), so that a bad 10 MB value is not echoed whole.
+std::string shown(const std::string& text);
 /// The node at dotted `key` (map keys only) in `root`, or nullptr.
 const ConfigNode* get_path(const ConfigNode& root, const std::string& key);
 /// The node at a dotted key with list indices ("drops[2].volume_ul"), or nullptr; `entry` gets

@@ -2,7 +2,15 @@
 // non-regular files, writable folders (DESIGN.md "Errors and bad input").
 #include "rivulet/core/output_check.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
 
 #include <filesystem>
 #include <set>
@@ -95,7 +103,61 @@ void check_one(const FileSet& set, const std::string& path, const PathFacts& fac
   }
 }
 
+// The --no-clobber claims of this process: open, flock()ed lock files, removed at exit.
+class Claims {
+ public:
+  static Claims& instance() {
+    static Claims* claims = [] {
+      auto* c = new Claims;  // never destroyed: the atexit handler below uses it
+      std::atexit([] { Claims::instance().release_all(); });
+      return c;
+    }();
+    return *claims;
+  }
+
+  void claim(const FileSet& set) {
+    const std::string lock = no_clobber_lock_path(set.text);
+    std::lock_guard<std::mutex> guard(mutex_);
+    for (const auto& held : held_) {
+      if (held.first == lock) return;
+    }
+    std::error_code ec;
+    const fs::path folder = fs::path(lock).parent_path();
+    if (!folder.empty()) fs::create_directories(folder, ec);
+    const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      throw OutputError(
+          fmt::format("{}: cannot claim '{}' for --no-clobber: cannot create '{}': {}", set.option,
+                      set.text, lock, std::strerror(errno)));
+    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd);
+      throw OutputError(fmt::format("{} '{}' is being written by another run (--no-clobber)",
+                                    set.option, set.text));
+    }
+    held_.emplace_back(lock, fd);
+  }
+
+ private:
+  void release_all() {
+    std::lock_guard<std::mutex> guard(mutex_);
+    for (const auto& [lock, fd] : held_) {
+      ::unlink(lock.c_str());
+      ::close(fd);
+    }
+    held_.clear();
+  }
+
+  std::mutex mutex_;
+  std::vector<std::pair<std::string, int>> held_;
+};
+
 }  // namespace
+
+std::string no_clobber_lock_path(const std::string& text) {
+  const fs::path p(text);
+  return (p.parent_path() / ("." + p.filename().string() + ".rivulet-lock")).string();
+}
 
 FramePattern output_pattern(const std::string& option, const std::string& text,
                             std::size_t frame_count) {
@@ -159,6 +221,9 @@ void RunFiles::check(const OutputPolicy& policy) const {
   Index inputs, outputs;
   for (const FileSet& set : inputs_) {
     for (const std::string& path : set.paths()) inputs.add(cache.of(path), set, path);
+  }
+  if (policy.no_clobber) {  // claimed before the files are looked at: no run slips in between
+    for (const FileSet& set : outputs_) Claims::instance().claim(set);
   }
   std::vector<std::pair<const FileSet*, std::string>> writes;
   for (const FileSet& set : outputs_) {

@@ -47,8 +47,15 @@ FramePattern output_pattern(const std::string& option, const std::string& text,
 
 /// What the check allows.
 struct OutputPolicy {
-  bool no_clobber = false;  ///< --no-clobber: an output that exists is an error
+  /// --no-clobber: an output that exists is an error, and each output (file or sequence) is
+  /// claimed for this process first, so that two runs started at once cannot both write it.
+  bool no_clobber = false;
 };
+
+/// The lock file that claims the output `text` (a file or a pattern) under --no-clobber: a hidden
+/// `.NAME.rivulet-lock` beside it, locked with flock() for the life of the process (the kernel
+/// lets go when the process ends however it ends) and removed at exit.
+std::string no_clobber_lock_path(const std::string& text);
 
 /// The inputs and outputs of one run of a command.
 class RunFiles {
@@ -73,6 +80,7 @@ class RunFiles {
   ///   "--out 'a.exr' would overwrite the input 'a.exr' (--plate)"
   ///   "--vdb 'x.0001.vdb' is also written by --aov (each output needs its own file)"
   ///   "--out 'a.exr' exists and --no-clobber is given"
+  ///   "--out 'a.####.exr' is being written by another run (--no-clobber)"
   ///   "--json 'out' exists and is not a regular file"
   ///   "--out: cannot write 'a.exr': folder 'x' is not writable (Permission denied)"
   void check(const OutputPolicy& policy = {}) const;

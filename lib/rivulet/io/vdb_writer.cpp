@@ -1,7 +1,12 @@
 // One frame's VDB: droplets level set, optional velocity and points, metadata, atomic write.
 #include "rivulet/io/vdb_writer.h"
 
+#include <openvdb/io/Archive.h>
 #include <openvdb/openvdb.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -26,6 +31,30 @@ void insert_metadata(openvdb::MetaMap& meta, const AovHeader& h) {
   meta.insertMeta("framesPerSecond", openvdb::DoubleMetadata(h.fps));
 }
 
+// The archive openvdb::io::File::write makes (seekable, grid offsets, the library's default
+// compression), but into a stream this file checks: File::write ignores a failed write, which on
+// a full disk left a cut or empty VDB under its final name.
+class CheckedArchive : public openvdb::io::Archive {
+ public:
+  void write_file(const std::string& temp_path, const std::string& final_path,
+                  const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta) const {
+    std::ofstream os(temp_path, std::ios::binary | std::ios::trunc);
+    if (!os) throw_write_error(final_path);
+    Archive::write(os, grids, /*seekable=*/true, meta);
+    os.flush();
+    if (!os) throw_write_error(final_path);
+    os.close();
+    if (os.fail()) throw_write_error(final_path);
+  }
+
+ private:
+  [[noreturn]] static void throw_write_error(const std::string& final_path) {
+    const int error = errno;
+    throw IoError(fmt::format("cannot write VDB '{}': {}", final_path,
+                              error ? std::strerror(error) : "the write failed"));
+  }
+};
+
 }  // namespace
 
 void write_vdb(const std::string& path, const field::HeightField& field, const AovHeader& header,
@@ -49,7 +78,7 @@ void write_vdb(const std::string& path, const field::HeightField& field, const A
     insert_metadata(file_meta, header);
     for (const auto& g : grids) insert_metadata(*g, header);
     core::AtomicFile out(path);
-    openvdb::io::File(out.temp_path()).write(grids, file_meta);
+    CheckedArchive().write_file(out.temp_path(), path, grids, file_meta);
     out.commit();
   } catch (Error& e) {
     if (e.message().find(path) == std::string::npos) e.add_context(fmt::format("VDB '{}'", path));
