@@ -143,5 +143,46 @@ TEST(Merge, GridAgreesWithAllPairsOnScatteredDrops) {
   EXPECT_EQ(survivors, groups);
 }
 
+// 20k drops at one point (as a scripted scene or a stuck emitter makes them) merge into one, with
+// buffers linear in the number of drops (all touching pairs stored would be 200 M pairs).
+TEST(Merge, CoincidentDropsMergeIntoOneInLinearMemory) {
+  const std::size_t n = 20000;
+  std::vector<Droplet> drops;
+  for (std::size_t i = 0; i < n; ++i) drops.push_back(drop(i + 1, 0.02, 0.03, 1, 0, 0));
+  drops[7].volume_m3 = 2e-9;                            // the largest keeps its id
+  drops.push_back(drop(n + 1, 0.0215, 0.03, 1, 0, 0));  // touches them: 1.5 mm < 2 mm
+  drops.push_back(drop(n + 2, 0.0300, 0.03, 1, 0, 0));  // does not
+  std::vector<double> radius(drops.size(), 1e-3);
+  std::vector<std::uint8_t> active(drops.size(), 1), alive(drops.size(), 1);
+  MergeGrid grid;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), n);
+  EXPECT_EQ(alive[7], 1);
+  EXPECT_EQ(alive[n + 1], 0);
+  EXPECT_EQ(alive[n + 1 + 1], 1);
+  EXPECT_EQ(drops[7].id, 8u);
+  EXPECT_NEAR(drops[7].volume_m3, (n + 2) * 1e-9, 1e-15);
+  EXPECT_NEAR(drops[7].x_m, (n * 0.02 + 0.02 + 0.0215) / (n + 2), 1e-12);
+  EXPECT_LT(grid.scratch_bytes(), 64 * drops.size());
+}
+
+// Folding drops at one point keeps the rule that two resting drops are not checked: a resting
+// neighbour that touches only a resting member of a crowded point is left for the next pass.
+TEST(Merge, FoldedPointsKeepTheActiveRule) {
+  std::vector<Droplet> drops;
+  for (int i = 0; i < 20; ++i) drops.push_back(drop(i + 1, 0.02, 0.03, 1, 0, 0));
+  drops.push_back(drop(21, 0.0235, 0.03, 1, 0, 0));  // 3.5 mm away
+  std::vector<double> radius(drops.size(), 1e-3);
+  radius[3] = 3e-3;  // a resting member reaching it (3 + 1 > 3.5)
+  std::vector<std::uint8_t> active(drops.size(), 0), alive(drops.size(), 1);
+  active[5] = 1;  // the one active member reaches 1 + 1 < 3.5: no contact with drop 21
+  MergeGrid grid;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), 19u);
+  EXPECT_EQ(alive[20], 1);
+  active[20] = 1;  // once it moves, it touches the merged drop's reach
+  radius[0] = 3e-3;
+  EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), 1u);
+  EXPECT_EQ(alive[20], 0);
+}
+
 }  // namespace
 }  // namespace rivulet::sim

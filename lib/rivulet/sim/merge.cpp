@@ -22,12 +22,107 @@ void merge_pair(Droplet& into, const Droplet& from) {
   into.moving = into.moving || from.moving || into.vx_m_s != 0.0 || into.vy_m_s != 0.0;
 }
 
+namespace {
+
+constexpr double kNoRadius = -1e300;        // no active drop in a grid entry
+constexpr std::uint32_t kCrowdedCell = 16;  // cells holding more drops are checked for coincidence
+
+}  // namespace
+
 std::uint32_t MergeGrid::find(std::uint32_t i) {
   while (parent_[i] != i) {
     parent_[i] = parent_[parent_[i]];
     i = parent_[i];
   }
   return i;
+}
+
+void MergeGrid::unite(const std::vector<Droplet>& drops, std::uint32_t a, std::uint32_t b) {
+  a = find(a);
+  b = find(b);
+  if (a == b) return;
+  const bool b_better = drops[b].volume_m3 > drops[a].volume_m3 ||
+                        (drops[b].volume_m3 == drops[a].volume_m3 && b < a);
+  if (b_better) std::swap(a, b);
+  parent_[b] = a;
+}
+
+std::size_t MergeGrid::scratch_bytes() const {
+  return (cell_start_.capacity() + order_.capacity() + cell_of_.capacity() + parent_.capacity()) *
+             sizeof(std::uint32_t) +
+         (reach_all_m_.capacity() + reach_active_m_.capacity()) * sizeof(double) +
+         entry_active_.capacity() + folded_.capacity();
+}
+
+void MergeGrid::fold_coincident(const std::vector<Droplet>& drops, std::size_t n_cells) {
+  std::uint32_t write = 0;
+  for (std::size_t c = 0; c < n_cells; ++c) {
+    const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+    if (end - begin > kCrowdedCell) {
+      auto same_point_then_index = [&](std::uint32_t a, std::uint32_t b) {
+        if (drops[a].x_m != drops[b].x_m) return drops[a].x_m < drops[b].x_m;
+        if (drops[a].y_m != drops[b].y_m) return drops[a].y_m < drops[b].y_m;
+        return a < b;
+      };
+      std::sort(order_.begin() + begin, order_.begin() + end, same_point_then_index);
+      for (std::uint32_t run = begin; run < end;) {
+        std::uint32_t last = run + 1;
+        bool any_active = entry_active_[order_[run]] != 0;
+        while (last < end && drops[order_[last]].x_m == drops[order_[run]].x_m &&
+               drops[order_[last]].y_m == drops[order_[run]].y_m) {
+          any_active = any_active || entry_active_[order_[last]];
+          ++last;
+        }
+        // Discs at one point all overlap; with an active member they are one group (two resting
+        // drops are not checked, as everywhere).
+        if (any_active) {
+          const std::uint32_t head = order_[run];
+          for (std::uint32_t k = run + 1; k < last; ++k) {
+            const std::uint32_t i = order_[k];
+            unite(drops, head, i);
+            reach_all_m_[head] = std::max(reach_all_m_[head], reach_all_m_[i]);
+            reach_active_m_[head] = std::max(reach_active_m_[head], reach_active_m_[i]);
+            folded_[i] = 1;
+          }
+          entry_active_[head] = 1;
+        }
+        run = last;
+      }
+    }
+    cell_start_[c] = write;  // the cell's entries, folded ones left out, packed to the front
+    for (std::uint32_t k = begin; k < end; ++k) {
+      if (!folded_[order_[k]]) order_[write++] = order_[k];
+    }
+  }
+  cell_start_[n_cells] = write;
+}
+
+bool MergeGrid::unite_touching(const std::vector<Droplet>& drops, int cols, int rows) {
+  bool any = false;
+  const std::size_t n = drops.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!entry_active_[i] || folded_[i]) continue;
+    const Droplet& di = drops[i];
+    const int ci = static_cast<int>(cell_of_[i] % cols), cj = static_cast<int>(cell_of_[i] / cols);
+    for (int nj = std::max(0, cj - 1); nj <= std::min(rows - 1, cj + 1); ++nj) {
+      for (int ni = std::max(0, ci - 1); ni <= std::min(cols - 1, ci + 1); ++ni) {
+        const std::size_t c = static_cast<std::size_t>(nj) * cols + ni;
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const std::uint32_t j = order_[k];
+          if (j == i || (entry_active_[j] && j < i)) continue;  // each pair once
+          const double dx = drops[j].x_m - di.x_m, dy = drops[j].y_m - di.y_m;
+          // Touching where some member of one entry, active, overlaps some member of the other.
+          const double reach =
+              std::max(reach_active_m_[i] + reach_all_m_[j], reach_all_m_[i] + reach_active_m_[j]);
+          if (reach > 0 && dx * dx + dy * dy < reach * reach) {
+            unite(drops, static_cast<std::uint32_t>(i), j);
+            any = true;
+          }
+        }
+      }
+    }
+  }
+  return any;
 }
 
 std::size_t MergeGrid::merge(std::vector<Droplet>& drops, std::vector<double>& radius,
@@ -70,45 +165,24 @@ std::size_t MergeGrid::merge(std::vector<Droplet>& drops, std::vector<double>& r
     }
   }
 
-  pairs_.clear();
+  parent_.resize(n);
+  reach_all_m_.resize(n);
+  reach_active_m_.resize(n);
+  entry_active_.assign(n, 0);
+  folded_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!alive[i] || !active[i]) continue;
-    const Droplet& di = drops[i];
-    const int ci = static_cast<int>(cell_of_[i] % cols), cj = static_cast<int>(cell_of_[i] / cols);
-    for (int nj = std::max(0, cj - 1); nj <= std::min(rows - 1, cj + 1); ++nj) {
-      for (int ni = std::max(0, ci - 1); ni <= std::min(cols - 1, ci + 1); ++ni) {
-        const std::size_t c = static_cast<std::size_t>(nj) * cols + ni;
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const std::uint32_t j = order_[k];
-          if (j == i || (active[j] && j < i)) continue;  // each pair once
-          const double dx = drops[j].x_m - di.x_m, dy = drops[j].y_m - di.y_m;
-          const double reach = radius[i] + radius[j];
-          if (dx * dx + dy * dy < reach * reach) {
-            pairs_.push_back(static_cast<std::uint32_t>(i));
-            pairs_.push_back(j);
-          }
-        }
-      }
-    }
+    parent_[i] = static_cast<std::uint32_t>(i);
+    reach_all_m_[i] = radius[i];
+    reach_active_m_[i] = active[i] ? radius[i] : kNoRadius;
+    entry_active_[i] = alive[i] && active[i];
   }
-  if (pairs_.empty()) {
+  fold_coincident(drops, n_cells);
+  const bool folded_any = std::find(folded_.begin(), folded_.end(), 1) != folded_.end();
+  if (!unite_touching(drops, cols, rows) && !folded_any) {
     std::fill(active.begin(), active.end(), 0);
     return 0;
   }
 
-  // Groups by union-find; the root is the member of largest volume (ties: lowest index).
-  parent_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<std::uint32_t>(i);
-  auto better = [&](std::uint32_t a, std::uint32_t b) {
-    return drops[a].volume_m3 > drops[b].volume_m3 ||
-           (drops[a].volume_m3 == drops[b].volume_m3 && a < b);
-  };
-  for (std::size_t p = 0; p < pairs_.size(); p += 2) {
-    std::uint32_t a = find(pairs_[p]), b = find(pairs_[p + 1]);
-    if (a == b) continue;
-    if (better(b, a)) std::swap(a, b);
-    parent_[b] = a;
-  }
   std::fill(active.begin(), active.end(), 0);
   std::size_t merged = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -4,6 +4,9 @@
 /// in neighbouring cells) finds pairs whose contact discs overlap; each connected group becomes
 /// one drop at the mass-weighted centre with the summed momentum, keeping the id (and slot) of
 /// its largest member. Deterministic: pairs are found and groups summed in index order.
+/// Linear in memory and time however the drops lie: touching pairs join union-find groups as they
+/// are found (none is stored), and drops at one point (a cell holding many) are first folded into
+/// one grid entry, so 200k coincident drops cost what 200k scattered ones do.
 #pragma once
 
 #include <cstdint>
@@ -28,11 +31,22 @@ class MergeGrid {
                     std::vector<std::uint8_t>& active, std::vector<std::uint8_t>& alive,
                     double pane_w_m, double pane_h_m);
 
+  /// Bytes held by the buffers (for the tests and the benchmark of memory per drop).
+  std::size_t scratch_bytes() const;
+
  private:
   std::uint32_t find(std::uint32_t i);
+  /// Joins the groups of a and b; the root stays the member of largest volume (ties: lowest index).
+  void unite(const std::vector<Droplet>& drops, std::uint32_t a, std::uint32_t b);
+  /// Folds the drops of each crowded cell that share one exact position into one grid entry.
+  void fold_coincident(const std::vector<Droplet>& drops, std::size_t n_cells);
+  /// Finds touching pairs among the grid entries and unites them; false when none touch.
+  bool unite_touching(const std::vector<Droplet>& drops, int cols, int rows);
 
   std::vector<std::uint32_t> cell_start_, order_, cell_of_, parent_;
-  std::vector<std::uint32_t> pairs_;
+  /// Per grid entry: the largest radius of its drops, and of its active drops (or kNoRadius).
+  std::vector<double> reach_all_m_, reach_active_m_;
+  std::vector<std::uint8_t> entry_active_, folded_;
 };
 
 }  // namespace rivulet::sim
