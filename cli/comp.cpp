@@ -86,6 +86,7 @@ void run(CompCliOptions& o, const CommonOptions& common) {
   if (!o.ocio.empty()) job.ocio = o.ocio;
   job.out_half = !o.out_float;
   job.command_line = common.command_line;
+  job.json = common.json_path;
   const comp::CompPlan plan = comp::plan_comp_job(job);
   core::Progress progress("frame", static_cast<int>(plan.frames.size()), common.quiet);
   nlohmann::json frames = nlohmann::json::array();

@@ -11,6 +11,7 @@
 
 #include "cli/command.h"
 #include "rivulet/core/error.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/io/file_info.h"
 
 namespace rivulet::cli {
@@ -46,6 +47,9 @@ nlohmann::json report_or_error(const std::string& path, std::string& text, std::
 }
 
 void run_info(const InfoOptions& options, const CommonOptions& common) {
+  core::RunFiles files;
+  for (const std::string& path : options.files) files.input("files", path);
+  files.output("--json", common.json_path).check();
   nlohmann::json reports = nlohmann::json::array();
   std::vector<std::string> failed;
   std::string last_error;

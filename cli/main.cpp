@@ -12,6 +12,7 @@
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/config.h"
 #include "rivulet/core/error.h"
+#include "rivulet/core/output_check.h"
 #include "rivulet/core/version.h"
 
 namespace rivulet::cli {
@@ -105,6 +106,9 @@ int run(int argc, char** argv) {
 
   std::unique_ptr<tbb::global_control> threads;
   app.parse_complete_callback([&] {
+    // --json is checked before any work, as the command's other outputs are (a folder or a FIFO
+    // in its place used to fail only after the whole run).
+    core::RunFiles().output("--json", common.json_path).check();
     if (common.threads > 0) {
       threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                       static_cast<std::size_t>(common.threads));
@@ -142,5 +146,6 @@ int run(int argc, char** argv) {
 }  // namespace rivulet::cli
 
 int main(int argc, char** argv) {
+  rivulet::core::install_signal_cleanup();
   return rivulet::cli::run(argc, argv);
 }

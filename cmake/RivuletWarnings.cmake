@@ -1,11 +1,10 @@
 # Warnings as an INTERFACE target that every rivulet target links (pbrt's pbrt_warnings idea).
 add_library(rivulet_warnings INTERFACE)
 add_library(rivulet::warnings ALIAS rivulet_warnings)
-target_compile_options(rivulet_warnings INTERFACE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor
+# -Wshadow=local is GCC's (clang, for the fuzz targets, has no such level).
+target_compile_options(rivulet_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> -Wnon-virtual-dtor
                        -Wno-deprecated-declarations)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(rivulet_warnings INTERFACE -Wshadow=local)
-endif()
 if(RIVULET_WERROR)
   target_compile_options(rivulet_warnings INTERFACE -Werror)
   if(RIVULET_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

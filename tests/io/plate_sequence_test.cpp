@@ -2,6 +2,9 @@
 // missing-frame policies on a made-up sequence whose frames differ in size.
 #include "rivulet/io/plate_sequence.h"
 
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfRationalAttribute.h>
+#include <OpenEXR/ImfTimeCodeAttribute.h>
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -84,6 +87,51 @@ TEST(PlateSequence, BlackKeepsTheWindowsOfTheNearestFrame) {
   for (std::size_t i = 0; i < three.rgba.size(); ++i) {
     EXPECT_EQ(three.rgba[i], i % 4 == 3 ? 1.0f : 0.0f);
   }
+}
+
+// Frames 1 and 2 at 24 fps, each with its own timecode (01:00:59:21 + frame) and rivulet/frame.
+std::string make_stamped_sequence(bool with_rate) {
+  const auto dir = testing::temp_folder(with_rate ? "stamped" : "stamped-no-rate");
+  for (int f : {1, 2}) {
+    Imf::Header header(4, 3);
+    if (with_rate) header.insert("framesPerSecond", Imf::RationalAttribute(Imf::Rational(24, 1)));
+    header.insert("timeCode", Imf::TimeCodeAttribute(Imf::TimeCode(1, 0, 59, 21 + f)));
+    header.insert("rivulet/frame", Imf::IntAttribute(f));
+    testing::write_test_exr(fmt::format("{}/t.{:04d}.exr", dir, f), header, {"R", "G", "B"});
+  }
+  return dir + "/t.####.exr";
+}
+
+Imf::TimeCode timecode_of(const Plate& plate) {
+  const PlateAttribute* a = plate.find_attribute("timeCode");
+  if (!a) return Imf::TimeCode();
+  return dynamic_cast<const Imf::TimeCodeAttribute&>(*a->value).value();
+}
+
+TEST(PlateSequence, AHeldOrBlackFrameCarriesItsOwnFrameAndTimecode) {
+  for (MissingFrames policy : {MissingFrames::Hold, MissingFrames::Black}) {
+    PlateSequenceOptions options;
+    options.missing = policy;
+    const PlateSequence sequence(make_stamped_sequence(true), {1, 2, 3, 4}, options);
+    const Plate four = sequence.read(4);  // frame 2 (01:00:59:23) stands in
+    const Imf::TimeCode tc = timecode_of(four);
+    EXPECT_EQ(tc.hours(), 1);
+    EXPECT_EQ(tc.minutes(), 1);  // 01:00:59:23 + 2 frames at 24 fps = 01:01:00:01
+    EXPECT_EQ(tc.seconds(), 0);
+    EXPECT_EQ(tc.frame(), 1);
+    const PlateAttribute* frame = four.find_attribute("rivulet/frame");
+    ASSERT_NE(frame, nullptr);
+    EXPECT_EQ(dynamic_cast<const Imf::IntAttribute&>(*frame->value).value(), 4);
+    EXPECT_EQ(timecode_of(sequence.read(2)).frame(), 23);  // a frame on disk keeps its own
+  }
+}
+
+TEST(PlateSequence, AHeldFrameWithoutARateLosesItsTimecodeRatherThanKeepAWrongOne) {
+  PlateSequenceOptions options;
+  options.missing = MissingFrames::Hold;
+  const PlateSequence sequence(make_stamped_sequence(false), {1, 2, 3}, options);
+  EXPECT_EQ(sequence.read(3).find_attribute("timeCode"), nullptr);
+  EXPECT_NE(sequence.read(2).find_attribute("timeCode"), nullptr);
 }
 
 TEST(PlateSequence, NoFramesOnDiskIsAnErrorNamingThePattern) {

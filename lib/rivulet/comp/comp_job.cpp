@@ -112,6 +112,7 @@ void check_comp_outputs(const CompJob& job, const CompPlan& plan) {
   files.input("--corner-pin", job.corner_pin).input("--env", job.env);
   if (job.ocio) files.input("--ocio", *job.ocio);
   files.output("--out", core::FramePattern::parse(job.out), plan.frames);
+  files.output("--json", job.json);
   files.check({job.no_clobber});
 }
 

@@ -48,6 +48,7 @@ struct CompJob {
   LayerSet layers;
   bool out_half = true;
   bool no_clobber = false;
+  std::string json;  ///< the command's --json summary, checked with the other outputs; empty: none
   std::string command_line;
 };
 

@@ -1,7 +1,12 @@
 // Plate sequences: frame patterns and lists from core/frames.h, missing-frame policies.
 #include "rivulet/io/plate_sequence.h"
 
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfRationalAttribute.h>
+#include <OpenEXR/ImfTimeCodeAttribute.h>
+
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -15,6 +20,44 @@ namespace {
 bool exists(const std::string& path) {
   std::error_code ec;
   return std::filesystem::exists(path, ec);
+}
+
+// `tc` moved on by `frames` at `rate` frames a second (non-drop-frame counting), wrapping at 24 h.
+Imf::TimeCode shifted(Imf::TimeCode tc, int frames, int rate) {
+  const long long day = 24LL * 3600 * rate;
+  long long total = ((tc.hours() * 60LL + tc.minutes()) * 60 + tc.seconds()) * rate + tc.frame();
+  total = ((total + frames) % day + day) % day;
+  tc.setFrame(static_cast<int>(total % rate));
+  tc.setSeconds(static_cast<int>(total / rate % 60));
+  tc.setMinutes(static_cast<int>(total / rate / 60 % 60));
+  tc.setHours(static_cast<int>(total / rate / 3600));
+  return tc;
+}
+
+// A frame standing in for another carries the metadata of the frame it stands for: `rivulet/frame`
+// set to it, the timecode moved on by the frames between them at the plate's framesPerSecond
+// (rounded to the nominal rate: 23.976 counts 24); a timecode without a rate is dropped rather
+// than left wrong.
+void restamp(Plate& plate, int frame, int stand_in) {
+  int rate = 0;
+  if (const PlateAttribute* a = plate.find_attribute("framesPerSecond")) {
+    if (const auto* r = dynamic_cast<const Imf::RationalAttribute*>(a->value.get())) {
+      const double fps = r->value().d ? double(r->value()) : 0.0;
+      if (fps > 0 && fps < 1000) rate = static_cast<int>(std::lround(fps));
+    }
+  }
+  std::vector<PlateAttribute> kept;
+  for (PlateAttribute& a : plate.metadata) {
+    if (a.name == "rivulet/frame") {
+      a.value = std::make_shared<Imf::IntAttribute>(frame);
+    } else if (const auto* tc = dynamic_cast<const Imf::TimeCodeAttribute*>(a.value.get())) {
+      if (rate <= 0) continue;
+      a.value =
+          std::make_shared<Imf::TimeCodeAttribute>(shifted(tc->value(), frame - stand_in, rate));
+    }
+    kept.push_back(std::move(a));
+  }
+  plate.metadata = std::move(kept);
 }
 }  // namespace
 
@@ -91,6 +134,7 @@ Plate PlateSequence::read(int frame, PlateSource* source) const {
   Plate plate = with_context(fmt::format("standing in for missing plate frame {}", frame),
                              [&] { return read_plate(path_of(*stand_in), options_.read); });
   plate.frame = frame;
+  restamp(plate, frame, *stand_in);
   if (options_.missing == MissingFrames::Black) {
     std::fill(plate.rgba.begin(), plate.rgba.end(), 0.0f);
     if (!plate.has_alpha) {
