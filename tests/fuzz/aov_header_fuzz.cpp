@@ -12,12 +12,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = rivulet::fuzz::write_input_file(data, size, ".exr");
   try {
     rivulet::io::exr_file_info(path);
-  } catch (const rivulet::core::Error&) {
+  } catch (const rivulet::Error&) {
   }
   try {
     rivulet::io::read_aov_header(path);
     rivulet::io::read_aov_exr(path);
-  } catch (const rivulet::core::Error&) {
+  } catch (const rivulet::Error&) {
   }
   return 0;
 }

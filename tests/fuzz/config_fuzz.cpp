@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const rivulet::core::ResolvedConfig resolved = rivulet::sim::sim_schema().resolve(config);
     rivulet::sim::params_from_config(resolved, &config);
     resolved.to_yaml();
-  } catch (const rivulet::core::Error&) {
+  } catch (const rivulet::Error&) {
   }
   return 0;
 }

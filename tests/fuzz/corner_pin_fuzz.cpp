@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int frame = 0; frame < 4; ++frame) {
       if (track.has(frame)) track.homography(frame, 320, 180, 180);
     }
-  } catch (const rivulet::core::Error&) {
+  } catch (const rivulet::Error&) {
   }
   return 0;
 }

@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     rivulet::core::describe_frames(frames);
     const rivulet::core::FramePattern p = rivulet::core::FramePattern::parse(pattern);
     for (std::size_t i = 0; i < frames.size() && i < 64; ++i) p.expand(frames[i]);
-  } catch (const rivulet::core::Error&) {
+  } catch (const rivulet::Error&) {
   }
   return 0;
 }

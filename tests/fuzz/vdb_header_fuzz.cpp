@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = rivulet::fuzz::write_input_file(data, size, ".vdb");
   try {
     rivulet::io::vdb_file_info(path);
-  } catch (const rivulet::core::Error&) {
+  } catch (const rivulet::Error&) {
   }
   return 0;
 }

@@ -16,6 +16,7 @@
 #include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/comp/optics/pinned_optics.h"
 #include "rivulet/comp/optics/raytrace_optics.h"
+#include "rivulet/comp/run_consistency.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
@@ -233,7 +234,8 @@ void check_aov_header(const CompJob& job, const io::AovHeader& header, const std
   }
 }
 
-FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame) {
+FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame,
+                      RunConsistency& consistency) {
   static const std::vector<field::AovChannel> kShadeChannels = {
       field::AovChannel::Mask, field::AovChannel::Thickness, field::AovChannel::NormalX,
       field::AovChannel::NormalY, field::AovChannel::NormalZ};
@@ -244,6 +246,7 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
     std::vector<field::AovChannel> channels = kShadeChannels;
     if (h == frame) channels.push_back(field::AovChannel::Wetness);
     aovs.push_back(io::read_aov_exr(setup.aov.expand(h), channels));
+    consistency.check_aov(aovs.back().header, setup.aov.expand(h));
   }
   FrameWater water;
   water.header = aovs.back().header;
@@ -357,7 +360,8 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
 
 // Renders frames[index]: plate, water, optics, shading, output, each step timed.
 CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const JobSetup& setup,
-                             DropletsPrefetch& droplets, std::size_t index) {
+                             DropletsPrefetch& droplets, std::size_t index,
+                             RunConsistency& consistency) {
   const int frame = plan.frames[index];
   CompFrameReport report;
   report.frame = frame;
@@ -365,11 +369,18 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
   with_context(fmt::format("frame {}", frame), [&] {
     auto clock = std::chrono::steady_clock::now();
     const io::Plate plate = read_working_plate(job, setup, frame);
+    consistency.check_plate(plate);
     report.plate_s = seconds_since(clock);
-    const FrameWater water = read_water(job, plan, setup, frame);
+    const FrameWater water = read_water(job, plan, setup, frame, consistency);
     report.trail_frames = water.frames;
     report.water_s = seconds_since(clock);
-    const FrameOptics optics(job, plan, frame, plate, water, droplets.take());
+    const openvdb::FloatGrid::Ptr droplet_grid = droplets.take();
+    if (droplet_grid) {
+      const auto hash = (*droplet_grid)[io::kAttrConfigHash];
+      consistency.check_vdb(hash ? hash->str() : "",
+                            core::FramePattern::parse(job.vdb).expand(frame));
+    }
+    const FrameOptics optics(job, plan, frame, plate, water, droplet_grid);
     droplets.start(index + 1);
     report.triangles = optics.triangles();
     report.optics_s = seconds_since(clock);
@@ -473,8 +484,9 @@ std::vector<CompFrameReport> run_comp_job(
   droplets.start(0);
   const JobSetup setup(job, plan);
   std::vector<CompFrameReport> reports;
+  RunConsistency consistency;
   for (std::size_t index = 0; index < plan.frames.size(); ++index) {
-    reports.push_back(render_frame(job, plan, setup, droplets, index));
+    reports.push_back(render_frame(job, plan, setup, droplets, index, consistency));
     if (on_frame) on_frame(reports.back());
   }
   return reports;
