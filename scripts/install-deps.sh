@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openexr libopenvdb-tools python3-openvdb python3-openimageio
   ffmpeg fonts-dejavu-core clang-format ccache
+  clang libclang-rt-14-dev
   slurm-wlm munge
   pybind11-dev python3-dev python3-pytest python3-numpy blender
 )

@@ -385,6 +385,35 @@ TEST_F(CompJobTest, HeaderValuesGivenOnTheCommandLineMustMatch) {
                                             ::testing::HasSubstr("rivulet/dropsSide = far")));
 }
 
+TEST_F(CompJobTest, AovsOfAnotherPaneMidRunAreNamed) {
+  write_plates(path("plate.####.exr"), 1, 3);
+  write_aovs(path("a.####.exr"), 1, 3);
+  io::AovImage third = io::read_aov_exr(path("a.0003.exr"));
+  third.header.pane_width_m *= 2;
+  third.header.pane_height_m *= 2;
+  io::write_aov_exr(path("a.0003.exr"), third.frame, third.header);
+  EXPECT_THAT([&] { run_comp_job(job(path("a.####.exr"), path("o.####.exr"), "1-3")); },
+              ::testing::ThrowsMessage<ValueError>(
+                  ::testing::HasSubstr("AOV '" + path("a.0003.exr") + "': rivulet/paneSize")));
+}
+
+TEST_F(CompJobTest, ContradictoryOrSilentOptionsAreRefused) {
+  const std::string aov = path("a.####.exr"), out = path("o.####.exr");
+  CompJob j = job(aov, out, "1");
+  j.out_color.view = "ACES 1.0 - SDR Video";
+  EXPECT_EQ(test::error_text<UsageError>([&] { plan_comp_job(j); }), "--view needs --display");
+  j.out_color.display = "sRGB";
+  j.out_color.colorspace = "ACEScg";
+  EXPECT_EQ(test::error_text<UsageError>([&] { plan_comp_job(j); }),
+            "--display/--view and --out-colorspace both choose the output's colours: give one");
+  j = job(aov, out, "1");
+  j.look.fog = std::nan("");
+  EXPECT_EQ(test::error_text<UsageError>([&] { plan_comp_job(j); }),
+            "--fog nan: expected a density from 0 to 1");
+  EXPECT_EQ(test::error_text<FrameError>([&] { plan_comp_job(job(aov, out, "1,1,2,1")); }),
+            "--frames '1,1,2,1' names frame 1 more than once (each frame is rendered once)");
+}
+
 TEST_F(CompJobTest, OutputNamingAnInputIsRefused) {
   write_plates(path("plate.####.exr"), 1, 1);
   write_aovs(path("a.####.exr"), 1, 1);

@@ -58,6 +58,9 @@ TEST(ConfigSet, Errors) {
             "--set 'pane.tilt_deg': expected key=value, e.g. pane.tilt_deg=80");
   EXPECT_EQ(what_of([&] { config.apply_set("seed.x=1"); }),
             "--set 'seed.x=1': 'seed' is not a map (it holds '3')");
+  EXPECT_EQ(what_of([&] { config.apply_set("drops[99999999999999999999].volume_ul=1"); }),
+            "--set 'drops[99999999999999999999].volume_ul=1': list index 99999999999999999999 in "
+            "'drops[99999999999999999999].volume_ul' is too large");
   EXPECT_THROW(config.apply_set("pane..x=1"), ConfigError);
   EXPECT_THROW(config.apply_set("pane.x=[1, 2"), ConfigError);
 }

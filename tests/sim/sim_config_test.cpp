@@ -105,6 +105,20 @@ TEST(SimConfig, ScriptedDropNeedsPositionAndVolume) {
               testing::HasSubstr("drops[0].y_m is required"));
 }
 
+TEST(SimConfig, AScriptedDropOffThePaneIsAnError) {
+  EXPECT_EQ(error_of("pane: { width_m: 0.5, height_m: 0.4 }\n"
+                     "drops:\n  - { x_m: 0.1, y_m: 0.1, volume_ul: 2 }\n"
+                     "  - { x_m: 5, y_m: 0.1, volume_ul: 2 }\n"),
+            "c.yaml:4:12: drops[1].x_m = 5 is off the pane (0 to 0.5 m, pane.width_m)");
+  EXPECT_EQ(error_of("pane: { width_m: 0.5, height_m: 0.4 }\n"
+                     "drops: [ { x_m: 0.1, y_m: -0.01, volume_ul: 2 } ]\n"),
+            "c.yaml:2:27: drops[0].y_m = -0.01 is off the pane (0 to 0.4 m, pane.height_m)");
+  EXPECT_EQ(params_of("pane: { width_m: 0.5, height_m: 0.4 }\n"
+                      "drops: [ { x_m: 0.5, y_m: 0, volume_ul: 2 } ]\n")
+                .drops.size(),
+            1u);  // the edges are on the pane
+}
+
 TEST(SimConfig, EveryPresetResolves) {
   const std::string dir = std::string(RIVULET_SOURCE_DIR) + "/config/presets/";
   for (const char* name : {"clean-glass", "aged-window", "dirty-glass", "coated-glass",

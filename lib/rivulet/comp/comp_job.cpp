@@ -413,6 +413,16 @@ CompPlan plan_comp_job(const CompJob& job) {
   if (!job.out_color.display.empty() && job.out_color.view.empty()) {
     throw UsageError("--display needs --view");
   }
+  if (job.out_color.display.empty() && !job.out_color.view.empty()) {
+    throw UsageError("--view needs --display");
+  }
+  if (!job.out_color.display.empty() && !job.out_color.colorspace.empty()) {
+    throw UsageError(
+        "--display/--view and --out-colorspace both choose the output's colours: give one");
+  }
+  if (!(job.look.fog >= 0 && job.look.fog <= 1)) {  // NaN too
+    throw UsageError(fmt::format("--fog {}: expected a density from 0 to 1", job.look.fog));
+  }
   if (!job.env.empty() && !fs::exists(job.env)) {
     throw IoError(fmt::format("--env '{}' does not exist", job.env));
   }
@@ -422,6 +432,17 @@ CompPlan plan_comp_job(const CompJob& job) {
   plan.aov_frames = aov.frames_on_disk();
   if (plate.has_token()) plan.plate_frames = plate.frames_on_disk();
   plan.frames = job.frames.empty() ? plan.aov_frames : core::parse_frame_list(job.frames);
+  {
+    std::vector<int> sorted = plan.frames;
+    std::sort(sorted.begin(), sorted.end());
+    const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+    if (twice != sorted.end()) {
+      throw FrameError(
+          fmt::format("--frames '{}' names frame {} more than once (each frame is "
+                      "rendered once)",
+                      job.frames, *twice));
+    }
+  }
   if (plan.frames.empty()) {
     throw FrameError(fmt::format("no AOV frames found for '{}'", job.aov));
   }

@@ -22,6 +22,7 @@ namespace rivulet::core {
 namespace fs = std::filesystem;
 using config_detail::describe;
 using config_detail::join_key;
+using config_detail::shown;
 
 std::string SourceLocation::str() const {
   if (line <= 0) return file;
@@ -237,6 +238,10 @@ std::vector<KeyPart> split_set_key(const std::string& key, const std::string& as
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
           (close + 1 < token.size() && token[close + 1] != '[')) {
         throw ConfigError(fmt::format("--set '{}': bad list index in '{}'", assignment, token));
+      }
+      if (digits.size() > 9) {  // past any list a config holds, and past long on some machines
+        throw ConfigError(fmt::format("--set '{}': list index {} in '{}' is too large",
+                                      shown(assignment), shown(digits), key));
       }
       part.indices.push_back(std::stol(digits));
       pos = close + 1 < token.size() ? close + 1 : std::string::npos;

@@ -218,7 +218,8 @@ void read_wind(const core::ResolvedConfig& c, WindParams& w) {
 }
 
 // The drops straight from the resolved tree: a scripted scene may hold 100k of them.
-std::vector<ScriptedDrop> read_drops(const core::ResolvedConfig& c, const core::Config* source) {
+std::vector<ScriptedDrop> read_drops(const core::ResolvedConfig& c, const core::Config* source,
+                                     const PaneParams& pane) {
   const core::ConfigNode* items = c.tree().find("drops");
   const core::ConfigNode* given = source ? source->root().find("drops") : nullptr;
   const bool check = given && given->is_sequence();
@@ -244,6 +245,16 @@ std::vector<ScriptedDrop> read_drops(const core::ResolvedConfig& c, const core::
       if (entry.key == "vx_m_s") d.vx_m_s = v;
       if (entry.key == "vy_m_s") d.vy_m_s = v;
     }
+    // A scripted drop off the glass is a typo (5 for 0.5), not a drop that leaves at once.
+    for (const auto& [axis, value, size] :
+         {std::tuple{"x_m", d.x_m, pane.width_m}, std::tuple{"y_m", d.y_m, pane.height_m}}) {
+      if (value < 0 || value > size) {
+        const std::string key = fmt::format("drops[{}].{}", k, axis);
+        fail(source, key,
+             fmt::format("{} = {} is off the pane (0 to {} m, pane.{})", key, value, size,
+                         axis[0] == 'x' ? "width_m" : "height_m"));
+      }
+    }
     drops.push_back(d);
   }
   return drops;
@@ -264,7 +275,7 @@ SimParams params_from_config(const core::ResolvedConfig& c, const core::Config* 
   p.retire.lifetime_s = c.number("retire.lifetime_s");
   p.retire.min_volume_m3 = c.number("retire.min_volume_ul") * 1e-9;
   read_weather_keys(c, p);
-  p.drops = read_drops(c, source);
+  p.drops = read_drops(c, source, p.pane);
   return p;
 }
 

@@ -1,0 +1,2 @@
+seed: 1
+pane: { width_m: 0.16, height_m: 0.09 }
