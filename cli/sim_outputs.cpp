@@ -88,11 +88,11 @@ void SimOutputs::add_outputs(core::RunFiles& files, const std::vector<int>& fram
 
 void SimOutputs::setup_vdb(const std::vector<int>& frames) {
   if (options_.vdb.empty()) {
-    if (options_.voxel_mm != 0 || options_.vdb_velocity || options_.vdb_points)
+    if (options_.voxel_mm || options_.vdb_velocity || options_.vdb_points)
       throw UsageError("--voxel-mm, --vdb-velocity and --vdb-points need --vdb");
     return;
   }
-  const double voxel_mm = options_.voxel_mm == 0 ? kDefaultVoxelMm : options_.voxel_mm;
+  const double voxel_mm = options_.voxel_mm.value_or(kDefaultVoxelMm);
   if (!(voxel_mm >= kMinVoxelMm && voxel_mm <= kMaxVoxelMm))
     throw UsageError(fmt::format("--voxel-mm {}: expected a voxel size from {} to {} mm", voxel_mm,
                                  kMinVoxelMm, kMaxVoxelMm));

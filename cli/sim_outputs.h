@@ -34,10 +34,10 @@ struct SimOutputOptions {
   std::string resolution;           ///< --resolution WxH (default: 1024 wide, the pane's aspect)
   std::string compression = "zip";  ///< --compression zip|zips|piz|rle|none
   // VDB level sets
-  std::string vdb;            ///< --vdb pattern, e.g. out/drops.####.vdb
-  double voxel_mm = 0;        ///< --voxel-mm (0: not given, 0.25)
-  bool vdb_velocity = false;  ///< --vdb-velocity: also the velocity grid
-  bool vdb_points = false;    ///< --vdb-points: also the drops as OpenVDB points
+  std::string vdb;                 ///< --vdb pattern, e.g. out/drops.####.vdb
+  std::optional<double> voxel_mm;  ///< --voxel-mm (not given: 0.25)
+  bool vdb_velocity = false;       ///< --vdb-velocity: also the velocity grid
+  bool vdb_points = false;         ///< --vdb-points: also the drops as OpenVDB points
   // shared by every output
   bool no_clobber = false;  ///< --no-clobber: refuse to overwrite existing outputs
 };

@@ -104,5 +104,18 @@ TEST(Checkpoint, TruncatedOrForeignFilesAreRejected) {
   EXPECT_THROW(read_checkpoint(path, "h"), IoError);
 }
 
+TEST(Checkpoint, AFolderOrFifoIsNamedNotRead) {
+  const std::string folder = temp_path("folder");
+  std::filesystem::create_directories(folder);
+  try {
+    read_checkpoint(folder, "h");
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), folder + ": is a folder, not a checkpoint file");
+  }
+  std::filesystem::remove_all(folder);
+  EXPECT_THROW(checkpoint_config_hash("/dev/zero"), IoError);  // would read without end
+}
+
 }  // namespace
 }  // namespace rivulet::sim

@@ -1,6 +1,8 @@
 // Checkpoint files: portable binary serialisation of SimState (DESIGN.md "Determinism").
 #include "rivulet/sim/checkpoint.h"
 
+#include <sys/stat.h>
+
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -90,6 +92,11 @@ class Reader {
 constexpr std::uint64_t kDropBytes = 8 * 14;
 
 std::string read_all(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw IoError(path + (S_ISDIR(st.st_mode) ? ": is a folder, not a checkpoint file"
+                                              : ": is not a regular file, not a checkpoint"));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open checkpoint");
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
