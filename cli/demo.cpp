@@ -119,6 +119,11 @@ class DemoRun {
     if (!(options.rain_mm_h >= 0.0 && options.rain_mm_h <= 500.0)) {
       throw UsageError(fmt::format("--rain-mm-h {} is outside 0 to 500", options.rain_mm_h));
     }
+    // The seed goes into the config as a YAML number, which holds integers exactly to 2^53.
+    if (options.seed > (std::uint64_t{1} << 53) - 1) {
+      throw UsageError(
+          fmt::format("--seed {} is outside 0 to 2^53-1 (9007199254740991)", options.seed));
+    }
     out_ = fs::path(options.out_dir);
     frames_ = fmt::format("1-{}", options.frames);
   }

@@ -46,6 +46,11 @@ TEST(Demo, RefusesZeroFramesAndNegativeRain) {
   r = run_shell("rivulet demo --out out --rain-mm-h -3", dir.path());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("--rain-mm-h -3 is outside 0 to 500"), std::string::npos) << r.output;
+  r = run_shell("rivulet demo --out out --seed 9007199254740993", dir.path());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--seed 9007199254740993 is outside 0 to 2^53-1 (9007199254740991)"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(Demo, AnOutputFolderThatCannotBeMadeIsAnErrorNamingIt) {
