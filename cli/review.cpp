@@ -163,6 +163,7 @@ ReviewOutputs plan_review_outputs(const ReviewOptions& o, const io::PlateSequenc
   files.input("--ocio", o.ocio);
   if (!o.out.empty()) {
     io::check_review_format(o.out);
+    io::check_review_bits(o.out, o.bits);
     const core::FramePattern out = core::output_pattern("--out", o.out, frames.size());
     for (int frame : frames) outputs.frames.push_back(out.expand(frame));
     files.output("--out", out, frames);

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "plate_test_support.h"
 #include "rivulet/core/error.h"
 
@@ -83,6 +84,19 @@ TEST(ReviewImage, WritesPngAndDpxAtomicallyWithTheirDepths) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) files += bool(e.is_regular_file());
   EXPECT_EQ(files, 2);  // no temporaries left
   EXPECT_THROW(write_review_image(dir + "/a.exr", image, {}), UsageError);
+}
+
+TEST(ReviewImage, BitsAFormatCannotHoldAreRefusedNotChanged) {
+  EXPECT_EQ(test::error_text<UsageError>([] { check_review_bits("r.0001.jpg", 16); }),
+            "--bits 16: JPEG 'r.0001.jpg' holds 8 bits per channel only");
+  EXPECT_EQ(test::error_text<UsageError>([] { check_review_bits("r.0001.png", 10); }),
+            "--bits 10: PNG 'r.0001.png' holds 8 or 16 bits per channel");
+  EXPECT_EQ(test::error_text<UsageError>([] { check_review_bits("r.0001.tif", 12); }),
+            "--bits 12: TIFF 'r.0001.tif' holds 8 or 16 bits per channel");
+  for (const auto& [path, bits] : std::vector<std::pair<std::string, int>>{
+           {"a.jpg", 8}, {"a.png", 16}, {"a.dpx", 10}, {"a.tiff", 16}, {"a.jpg", 0}}) {
+    EXPECT_EQ(test::error_text<UsageError>([&] { check_review_bits(path, bits); }), "no error");
+  }
 }
 
 TEST(ReviewImage, ResizedKeepsAspectAndLevel) {

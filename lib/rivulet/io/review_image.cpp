@@ -106,9 +106,30 @@ void check_review_format(const std::string& path) {
       ext));
 }
 
+void check_review_bits(const std::string& path, int bits) {
+  if (bits == 0) return;
+  const std::string ext = extension_of(path);
+  struct Depths {
+    const char* name;
+    std::vector<int> bits;
+  };
+  const Depths depths = ext == ".jpg" || ext == ".jpeg" ? Depths{"JPEG", {8}}
+                        : ext == ".png"                 ? Depths{"PNG", {8, 16}}
+                        : ext == ".dpx"                 ? Depths{"DPX", {8, 10, 16}}
+                                                        : Depths{"TIFF", {8, 16}};
+  if (std::find(depths.bits.begin(), depths.bits.end(), bits) != depths.bits.end()) return;
+  if (depths.bits.size() == 1) {
+    throw UsageError(fmt::format("--bits {}: {} '{}' holds {} bits per channel only", bits,
+                                 depths.name, path, depths.bits[0]));
+  }
+  throw UsageError(fmt::format("--bits {}: {} '{}' holds {} bits per channel", bits, depths.name,
+                               path, fmt::join(depths.bits, " or ")));
+}
+
 void write_review_image(const std::string& path, const RgbaImage& image,
                         const ReviewImageOptions& options) {
   check_review_format(path);
+  check_review_bits(path, options.bits);
   const std::string ext = extension_of(path);
   const bool jpeg = ext == ".jpg" || ext == ".jpeg";
   const bool dpx = ext == ".dpx";

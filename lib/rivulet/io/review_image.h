@@ -57,6 +57,11 @@ struct ReviewImageOptions {
 /// ".tif", ".tiff", ".dpx"). Throws UsageError naming `path` for any other.
 void check_review_format(const std::string& path);
 
+/// UsageError when the format of `path` cannot hold `bits` per channel (0: the format's own):
+/// JPEG holds 8, PNG and TIFF 8 or 16, DPX 8, 10 or 16. Written as asked, never silently other.
+///   "--bits 16: JPEG 'r.0001.jpg' holds 8 bits per channel only"
+void check_review_bits(const std::string& path, int bits);
+
 /// Writes `image` to `path` through a temporary file renamed into place. Throws IoError.
 void write_review_image(const std::string& path, const RgbaImage& image,
                         const ReviewImageOptions& options);
