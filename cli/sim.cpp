@@ -58,7 +58,23 @@ std::vector<int> sim_frames(const std::string& text) {
 sim::Map2D load_map_for(const std::string& key, const core::Config& config,
                         const std::string& path) {
   if (path.empty()) return {};
-  return with_context(key, [&] { return io::load_map(config.path_from(key, path)); });
+  const std::string file = config.path_from(key, path);
+  sim::Map2D map = with_context(key, [&] { return io::load_map(file); });
+  // An affinity map's first channel is an 8-bit code value (DESIGN.md "Simulation model" step 2):
+  // a float map holds it as 0 to 1, so 50 is a mistake, not a very wet cell.
+  if (key == "surface.affinity_map" && map.channels > 0) {
+    float most = 0;
+    for (std::size_t i = 0; i < map.values.size(); i += static_cast<std::size_t>(map.channels)) {
+      most = std::max(most, map.values[i]);
+    }
+    if (most > 1.0f) {
+      throw ValueError(fmt::format(
+          "{}: map '{}' has values up to {} in its first channel; an affinity map holds 0 to 1 "
+          "(its 8-bit code value over 255)",
+          key, file, most));
+    }
+  }
+  return map;
 }
 
 std::string points_csv(const sim::Simulation& sim) {

@@ -56,5 +56,20 @@ TEST(SimMaps, AnOutputMayNotOverwriteAMap) {
                                   map + "' (surface.affinity_map)"));
 }
 
+TEST(SimMaps, AnAffinityMapAboveOneIsAnError) {
+  const TempDir dir("sim-maps-range");
+  write_shot(dir);
+  const ShellResult r = run_shell(
+      "oiiotool --pattern constant:color=50 8x8 1 -d float -o presets/maps/aff.exr\n"
+      "sed -i 's/aff.png/aff.exr/' presets/glass.yaml\n"
+      "rivulet sim --config shots/a/shot.yaml --frames 1 -q",
+      dir.path());
+  EXPECT_EQ(r.status, 1) << r.output;
+  const std::string map = (dir.path() / "presets/maps/aff.exr").string();
+  EXPECT_THAT(r.output, HasSubstr("surface.affinity_map: map '" + map +
+                                  "' has values up to 50 in its first channel; an affinity map "
+                                  "holds 0 to 1 (its 8-bit code value over 255)"));
+}
+
 }  // namespace
 }  // namespace rivulet::test

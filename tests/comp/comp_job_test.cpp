@@ -423,6 +423,18 @@ TEST_F(CompJobTest, OutputNamingAnInputIsRefused) {
                 "' (--aov)");
 }
 
+TEST_F(CompJobTest, JsonNamingAnInputIsRefusedBeforeWork) {
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  std::ofstream(path("pin.txt")) << "1 0 0 320 0 320 160 0 160\n";
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
+  j.corner_pin = path("pin.txt");
+  j.json = path("pin.txt");
+  EXPECT_EQ(test::error_text<core::OutputError>([&] { plan_comp_job(j); }),
+            "--json '" + path("pin.txt") + "' would overwrite the input '" + path("pin.txt") +
+                "' (--corner-pin)");
+}
+
 TEST_F(CompJobTest, CandleGlassKeepsItsPremultipliedEdges) {
   const std::string candle =
       std::string(RIVULET_SHARED_DIR) + "/plates/openexr-images/ScanLines/CandleGlass.exr";
