@@ -73,5 +73,31 @@ TEST(VdbInfo, NonVdbBytesAreRefusedNamingTheFile) {
   }
 }
 
+// `info` and `comp` call a cut file the same: truncated, with the byte counts.
+TEST(VdbInfo, ATruncatedFileIsCalledTruncated) {
+  openvdb::initialize();
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  grid->setName("droplets");
+  auto acc = grid->getAccessor();
+  for (int i = 0; i < 4000; ++i) acc.setValue(openvdb::Coord(i % 40, i / 40, i % 7), float(i));
+  const fs::path whole = temp_file("whole.vdb"), cut = temp_file("cut.vdb");
+  openvdb::io::File(whole.string()).write({grid});
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  std::string message = "no error";
+  try {
+    vdb_file_info(cut.string());
+  } catch (const IoError& e) {
+    message = e.what();
+  }
+  fs::remove(whole);
+  fs::remove(cut);
+  EXPECT_EQ(
+      message.rfind("VDB '" + cut.string() + "' is truncated: grid 'droplets' ends at byte ", 0),
+      0u)
+      << message;
+}
+
 }  // namespace
 }  // namespace rivulet::io
