@@ -435,6 +435,16 @@ TEST_F(CompJobTest, JsonNamingAnInputIsRefusedBeforeWork) {
                 "' (--corner-pin)");
 }
 
+TEST_F(CompJobTest, ADamagedEnvIsNamedAsTheEnvNotAPlate) {
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  std::ofstream(path("env.exr")) << "not an image";
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
+  j.env = path("env.exr");
+  const std::string message = test::error_text<IoError>([&] { run_comp_job(j); });
+  EXPECT_EQ(message.rfind("--env image '" + path("env.exr") + "'", 0), 0u) << message;
+}
+
 TEST_F(CompJobTest, CandleGlassKeepsItsPremultipliedEdges) {
   const std::string candle =
       std::string(RIVULET_SHARED_DIR) + "/plates/openexr-images/ScanLines/CandleGlass.exr";

@@ -117,6 +117,18 @@ void check_comp_outputs(const CompJob& job, const CompPlan& plan) {
   files.check({job.no_clobber});
 }
 
+// The `--env` image, read as plates are; its errors name it as what it is, not as a plate.
+io::Plate read_environment(const std::string& path) {
+  try {
+    return io::read_plate(path);
+  } catch (const IoError& e) {
+    std::string message = e.message();
+    const std::string plate = "plate '";
+    if (message.rfind(plate, 0) == 0) message = "--env image '" + message.substr(plate.size());
+    throw IoError(message);
+  }
+}
+
 // What every frame of a job shares, set up once after the plan: the colour system and the
 // output target (both checked), the look with its environment, the plate sequence, the names.
 class JobSetup {
@@ -159,7 +171,7 @@ class JobSetup {
     if (!job.env.empty()) {
       const std::string env_space = job.env_colorspace.empty() ? working : job.env_colorspace;
       colors.require_colorspace(env_space);
-      io::Plate env = io::read_plate(job.env);
+      io::Plate env = read_environment(job.env);
       convert_premultiplied(env, false, colors, env_space, ColorTarget{working, "", ""});
       look.environment = std::make_shared<const EnvironmentMap>(env);
     }
