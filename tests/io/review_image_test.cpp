@@ -99,6 +99,19 @@ TEST(ReviewImage, BitsAFormatCannotHoldAreRefusedNotChanged) {
   }
 }
 
+// A 70 kB command line (a long --shot) in a JPEG comment made libjpeg end the process.
+TEST(ReviewImage, ALongDescriptionIsCutToFitAJpegComment) {
+  const auto dir = testing::temp_folder("review_description");
+  ReviewImageOptions options;
+  options.description = "rivulet review --shot " + std::string(70000, 'x');
+  write_review_image(dir + "/a.jpg", constant(6, 4, 0.5f), options);
+  auto in = OIIO::ImageInput::open(dir + "/a.jpg");
+  ASSERT_TRUE(in);
+  const std::string back = in->spec().get_string_attribute("ImageDescription");
+  EXPECT_EQ(back.size(), 16384u + std::string("…").size());
+  EXPECT_EQ(back.rfind("rivulet review --shot xxx", 0), 0u);
+}
+
 TEST(ReviewImage, ResizedKeepsAspectAndLevel) {
   const RgbaImage small = resized(constant(100, 50, 0.25f), 20);
   EXPECT_EQ(small.width, 20);

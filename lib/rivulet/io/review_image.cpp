@@ -33,7 +33,18 @@ OIIO::ImageSpec float_spec(const RgbaImage& image) {
 
 void add_metadata(const ReviewImageOptions& options, OIIO::ImageSpec& spec) {
   if (!options.colorspace.empty()) spec.attribute("oiio:ColorSpace", options.colorspace);
-  if (!options.description.empty()) spec.attribute("ImageDescription", options.description);
+  // A JPEG comment holds at most 65533 bytes and libjpeg ends the process on a longer one: a
+  // description (the command line) is cut well below that, for every format alike.
+  constexpr std::size_t kMaxDescriptionBytes = 16384;
+  if (!options.description.empty()) {
+    std::string description = options.description;
+    if (description.size() > kMaxDescriptionBytes) {
+      std::size_t cut = kMaxDescriptionBytes;
+      while (cut > 0 && (static_cast<unsigned char>(description[cut]) & 0xC0) == 0x80) --cut;
+      description = description.substr(0, cut) + "…";
+    }
+    spec.attribute("ImageDescription", description);
+  }
   for (const auto& a : options.metadata) {
     if (const auto* tc = dynamic_cast<const Imf::TimeCodeAttribute*>(a.value.get())) {
       const unsigned int packed[2] = {tc->value().timeAndFlags(), tc->value().userData()};
