@@ -36,7 +36,9 @@ if [[ -x "$rivulet" ]]; then
     --checkpoint "$work/c.####.ckpt" > /dev/null 2>&1 || true
   cp "$work"/a.*.exr "$seeds/aov_header/" 2> /dev/null || true
   cp "$work"/v.*.vdb "$seeds/vdb_header/" 2> /dev/null || true
-  cp "$work"/c.*.ckpt "$seeds/checkpoint/" 2> /dev/null || true
+  for c in "$work"/c.*.ckpt; do  # the target appends the checksum itself
+    [[ -f "$c" ]] && head -c -8 "$c" > "$seeds/checkpoint/$(basename "$c")"
+  done
   rm -rf "$work"
 else
   echo "fuzz: no $rivulet: the checkpoint, AOV and VDB targets start from an empty corpus"
