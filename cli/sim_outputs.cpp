@@ -17,7 +17,9 @@ namespace {
 constexpr int kMaxResolution = 32768;
 constexpr int kDefaultWidth = 1024;
 constexpr double kDefaultVoxelMm = 0.25;
-constexpr double kMinVoxelMm = 0.001, kMaxVoxelMm = 100;
+// Below 0.02 mm OpenVDB refuses the transform (the cube of the voxel size, its scale's
+// determinant, falls under its 1e-15 tolerance: "Non-zero scale values required").
+constexpr double kMinVoxelMm = 0.02, kMaxVoxelMm = 100;
 
 }  // namespace
 

@@ -25,7 +25,7 @@ const core::Schema& shot_schema() {
         .optional_string("sim.config", "the simulation config (YAML), relative to this file")
         .string("outputs.folder", "render", {}, "folder of aov/, vdb/, comp/ and review/")
         .string("outputs.resolution", "", {}, "AOV resolution WxH (empty: the sim's default)")
-        .number("outputs.voxel_mm", 0.25, 0.001, 100, "VDB voxel size")
+        .number("outputs.voxel_mm", 0.25, 0.02, 100, "VDB voxel size")
         .string("outputs.compression", "zip", {"zip", "zips", "piz", "rle", "none"},
                 "AOV compression")
         .boolean("outputs.vdb", true, "write the VDB level sets")

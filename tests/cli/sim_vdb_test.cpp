@@ -82,6 +82,31 @@ TEST(SimVdb, VdbOptionsWithoutVdbAreRefused) {
   EXPECT_NE(r.output.find("need --vdb"), std::string::npos) << r.output;
 }
 
+// 0 no longer stands for the default, and the smallest voxel is one OpenVDB takes.
+TEST(SimVdb, AVoxelSizeOutsideTheRangeIsRefusedByName) {
+  TempDir dir("sim-vdb-voxel");
+  for (const char* voxel : {"0", "0.002"}) {
+    const ShellResult r = run_shell(
+        fmt::format("cat > c.yaml <<'EOF'\n{}EOF\n"
+                    "rivulet sim --config c.yaml --frames 1 --vdb v.####.vdb --voxel-mm {}\n",
+                    config("far"), voxel),
+        dir.path());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(
+                  fmt::format("--voxel-mm {}: expected a voxel size from 0.02 to 100 mm", voxel)),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(dir.path() / "v.0001.vdb"));
+  }
+  const ShellResult smallest = run_shell(
+      fmt::format("cat > c.yaml <<'EOF'\n{}EOF\n"
+                  "rivulet sim --config c.yaml --frames 1 --vdb v.####.vdb --voxel-mm 0.02 -q\n",
+                  config("far")),
+      dir.path());
+  EXPECT_EQ(smallest.status, 0) << smallest.output;
+  EXPECT_TRUE(fs::exists(dir.path() / "v.0001.vdb"));
+}
+
 TEST(SimVdb, InfoTiesTheVdbToItsConfigByHash) {
   TempDir dir("sim-vdb-info");
   const ShellResult r = run_shell(
