@@ -157,8 +157,8 @@ TEST(Merge, CoincidentDropsMergeIntoOneInLinearMemory) {
   MergeGrid grid;
   EXPECT_EQ(grid.merge(drops, radius, active, alive, 0.05, 0.05), n);
   EXPECT_EQ(alive[7], 1);
-  EXPECT_EQ(alive[n + 1], 0);
-  EXPECT_EQ(alive[n + 1 + 1], 1);
+  EXPECT_EQ(alive[n], 0);      // the touching neighbour joined
+  EXPECT_EQ(alive[n + 1], 1);  // the far one did not
   EXPECT_EQ(drops[7].id, 8u);
   EXPECT_NEAR(drops[7].volume_m3, (n + 2) * 1e-9, 1e-15);
   EXPECT_NEAR(drops[7].x_m, (n * 0.02 + 0.02 + 0.0215) / (n + 2), 1e-12);
