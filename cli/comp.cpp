@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.h"
+#include "cli/number_checks.h"
 #include "rivulet/comp/comp_job.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/progress.h"
@@ -133,7 +134,7 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--plate-distance-m", job.plate_distance_m,
                   "Distance of the scene behind the glass")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--aov", job.aov, "AOV sequence of `rivulet sim --aov`")->required();
   cmd->add_option("--vdb", job.vdb, "VDB sequence of `rivulet sim --vdb` (for raytrace)");
   cmd->add_option("--mode", o->mode, "distort | refract | raytrace")
@@ -156,15 +157,15 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--focal-mm", o->focal_mm, "Focal length (default: plate metadata, else 35)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--filmback-mm", o->filmback_mm,
                   "Film back width (default: plate metadata, else 36)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--fstop", o->fstop, "f-number: defocus the drops (default: no defocus)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--focus-m", o->focus_m,
                   "Focus distance (default: plate metadata, else the plate distance)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--fit", o->fit, "Fit a pane of another aspect: width | height | stretch")
       ->check(CLI::IsMember({"width", "height", "stretch"}));
   cmd->add_option("--corner-pin", job.corner_pin,
@@ -178,21 +179,21 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->check(CLI::IsMember({"far", "near"}));
   cmd->add_option("--glass-thickness-mm", o->glass_thickness_mm,
                   "Must match the AOVs (rivulet/glassThickness)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--tint", o->tint, "Drop colour, transmission per mm of water: R,G,B in 0..1");
   cmd->add_option("--fog", job.look.fog, "Condensation density 0..1, cleared by the water")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--film-blur-px", job.look.film_blur_px, "Blur of fully wet film")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option("--film-distort-px", job.look.film_distort_px, "Ripple of fully wet film")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option("--highlight", job.look.highlight_intensity,
                   "Intensity of the light in specular highlights")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option("--max-bounces", job.max_bounces, "Ray bounces in raytrace mode")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));

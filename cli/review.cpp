@@ -16,6 +16,7 @@
 
 #include "cli/child_process.h"
 #include "cli/command.h"
+#include "cli/number_checks.h"
 #include "rivulet/color/color_system.h"
 #include "rivulet/color/primaries.h"
 #include "rivulet/core/atomic_file.h"
@@ -346,7 +347,7 @@ void setup_review(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--movie", options->movie, "Also write an H.264 MP4 (needs ffmpeg)");
   cmd->add_option("--fps", options->fps,
                   "Movie frame rate (default: the plate's framesPerSecond, else 24)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--bits", options->bits, "Bits per channel: 8, 10 (DPX), 16 (default: format's)")
       ->check(CLI::IsMember({8, 10, 16}));
   cmd->add_flag("--alpha", options->alpha, "Keep alpha in PNG/TIFF/DPX outputs");
