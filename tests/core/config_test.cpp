@@ -199,7 +199,7 @@ TEST(ConfigExtends, AFileNamedManyTimesIsLoadedOnce) {
 
 TEST(ConfigExtends, NonRegularFilesAreRefusedBeforeTheyAreRead) {
   EXPECT_EQ(what_of([] { Config::load_string("extends: /dev/zero\n", "c.yaml", {}); }),
-            "cannot read config file '/dev/zero': it is not a regular file (c.yaml:1:10)");
+            "c.yaml:1:10: cannot read config file '/dev/zero': it is not a regular file");
   EXPECT_EQ(what_of([] { Config::load_file("/dev/zero", {}); }),
             "cannot read config file '/dev/zero': it is not a regular file");
 }
