@@ -51,6 +51,7 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for ${seconds}s"
   log="$build/fuzz-corpus/$t.log"
   (cd "$corpus" && ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
+    LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "../../tests/fuzz/rivulet_${t}_fuzz" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2560 -print_final_stats=1 . "../../fuzz-seeds/$t") > "$log" 2>&1 || true

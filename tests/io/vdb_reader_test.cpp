@@ -124,6 +124,26 @@ TEST_F(VdbReaderTest, ACutFileIsNamedAsCutAtAnyLength) {
   }
 }
 
+// A damaged length of a grid's name or type (found by the VDB fuzz target) made OpenVDB allocate
+// gigabytes and copy them into an exception's message: a minute and 2 GB for `rivulet info`.
+TEST_F(VdbReaderTest, ANameLongerThanTheFileIsNamedBeforeItIsRead) {
+  const std::string p = write("names.vdb", {sphere("fuzzgrid", 0.5f, 0.1f)});
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = bytes.find(std::string("\x08\0\0\0fuzzgrid", 12));
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t type_at = at + 12;  // the type name's length follows the unique name
+  for (const std::size_t field : {at, type_at}) {
+    std::string damaged = bytes;
+    damaged.replace(field, 4, std::string("\xff\xff\xff\x7f", 4));
+    const std::string cut = (dir / "damaged.vdb").string();
+    std::ofstream(cut, std::ios::binary) << damaged;
+    const std::string m = io_error(cut, "fuzzgrid");
+    EXPECT_THAT(m, HasSubstr("VDB '" + cut + "' is damaged: grid 0 has a name of 2147483647 bytes"))
+        << m;
+  }
+}
+
 TEST_F(VdbReaderTest, EmptyMissingAndForeignFilesAreNamed) {
   const std::string empty = (dir / "empty.vdb").string();
   std::ofstream(empty).close();

@@ -9,6 +9,7 @@
 
 #include "rivulet/core/config.h"
 #include "rivulet/core/config_tree.h"
+#include "rivulet/core/message_text.h"
 
 namespace rivulet::core {
 
@@ -48,11 +49,7 @@ std::string describe(const ConfigNode& node) {
 }
 
 std::string shown(const std::string& text) {
-  constexpr std::size_t kWhole = 64, kStart = 48;
-  if (text.size() <= kWhole) return text;
-  std::size_t cut = kStart;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
-  return fmt::format("{}… ({} bytes)", text.substr(0, cut), text.size());
+  return shortened(text, 64);
 }
 
 const ConfigNode* get_path(const ConfigNode& root, const std::string& key) {

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/core/message_text.h"
 #include "rivulet/io/vdb_reader.h"
 
 namespace rivulet::io {
@@ -120,6 +121,9 @@ std::string layout_problem(const std::string& path) {
 nlohmann::json vdb_file_info(const std::string& path) {
   openvdb::initialize();
   check_vdb_format_version(path);
+  // The comp's reader first: it checks the layout (names and grid offsets against the file's
+  // size) before anything is allocated from the file's numbers.
+  if (const std::string problem = layout_problem(path); !problem.empty()) throw IoError(problem);
   try {
     openvdb::io::File file(path);
     file.open(/*delayLoad=*/false);
@@ -137,11 +141,10 @@ nlohmann::json vdb_file_info(const std::string& path) {
   } catch (const Error&) {
     throw;
   } catch (const std::bad_alloc&) {
-    if (const std::string problem = layout_problem(path); !problem.empty()) throw IoError(problem);
     throw IoError(fmt::format("'{}' is a damaged OpenVDB file: it asks for too much memory", path));
   } catch (const std::exception& e) {
-    if (const std::string problem = layout_problem(path); !problem.empty()) throw IoError(problem);
-    throw IoError(fmt::format("'{}' is not a readable OpenVDB file: {}", path, e.what()));
+    throw IoError(
+        fmt::format("'{}' is not a readable OpenVDB file: {}", path, core::shortened(e.what())));
   }
 }
 

@@ -15,6 +15,7 @@
 #include <openvdb/io/io.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/core/message_text.h"
 
 namespace rivulet::io {
 
@@ -59,6 +60,30 @@ void check_format_version(const std::string& path, const unsigned char* head, st
   }
 }
 
+// OpenVDB's GridDescriptor::read takes the length of each name (unique name, grid type and, from
+// the instancing format on, the instance parent) from the file and allocates it before reading;
+// a damaged length asked for gigabytes, then put them into an exception's message. Each name must
+// fit in what is left of the `size`-byte file.
+void check_descriptor_names(std::istream& is, std::int64_t size, std::uint32_t file_version,
+                            const std::string& path, std::int32_t index) {
+  const std::streampos start = is.tellg();
+  const int names = file_version >= openvdb::OPENVDB_FILE_VERSION_GRID_INSTANCING ? 3 : 2;
+  for (int k = 0; k < names; ++k) {
+    std::uint32_t length = 0;
+    is.read(reinterpret_cast<char*>(&length), sizeof length);
+    if (!is) break;  // GridDescriptor::read reports the end of the file
+    const std::int64_t left = size - static_cast<std::int64_t>(is.tellg());
+    if (static_cast<std::int64_t>(length) > left) {
+      throw IoError(fmt::format(
+          "VDB '{}' is damaged: grid {} has a name of {} bytes with {} bytes left in the file",
+          path, index, length, left));
+    }
+    is.seekg(length, std::ios::cur);
+  }
+  is.clear();
+  is.seekg(start);
+}
+
 // Archive's readers are protected: this class is the one place that calls them.
 class MemoryArchive : public openvdb::io::Archive {
  public:
@@ -79,6 +104,7 @@ class MemoryArchive : public openvdb::io::Archive {
     std::string names;
     for (std::int32_t i = 0; i < count; ++i) {
       openvdb::io::GridDescriptor gd;
+      check_descriptor_names(is, size, fileVersion(), path, i);
       gd.read(is);
       if (!is)
         throw IoError(fmt::format("VDB '{}' is damaged: grid {} has no descriptor", path, i));
@@ -166,7 +192,7 @@ openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string&
   } catch (const std::bad_alloc&) {
     throw IoError(fmt::format("VDB '{}' is damaged: it asks for too much memory", path));
   } catch (const std::exception& e) {
-    throw IoError(fmt::format("reading VDB '{}': {}", path, e.what()));
+    throw IoError(fmt::format("reading VDB '{}': {}", path, core::shortened(e.what())));
   }
 }
 
