@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFloatAttribute.h>
@@ -150,6 +151,31 @@ TEST_F(AovReader, MissingAttributeAndChannelAreNamed) {
     FAIL();
   } catch (const IoError& e) {
     EXPECT_STREQ(e.what(), fmt::format("AOV '{}': channel forward.u is missing", cut).c_str());
+  }
+}
+
+// A damaged size of a string attribute (found by the AOV fuzz target) had OpenEXR's C++ reader
+// allocate and clear 2 GB before anything failed; the header is weighed against the file first.
+TEST_F(AovReader, AnAttributeLargerThanTheFileIsRefusedBeforeItIsRead) {
+  const std::string path = (dir / "a.exr").string();
+  write_aov_exr(path, frame(), header());
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string attribute("rivulet/version\0string\0", 23);
+  const std::size_t at = bytes.find(attribute);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + attribute.size(), 4, std::string("\xff\xff\xff\x7f", 4));
+  const std::string damaged = (dir / "damaged.exr").string();
+  std::ofstream(damaged, std::ios::binary) << bytes;
+  for (auto read : {+[](const std::string& p) { read_aov_header(p); },
+                    +[](const std::string& p) { read_aov_exr(p); }}) {
+    try {
+      read(damaged);
+      ADD_FAILURE() << "a damaged header was read";
+    } catch (const IoError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("AOV '" + damaged + "': ", 0), 0u) << e.what();
+      EXPECT_LT(std::string(e.what()).size(), 400u);
+    }
   }
 }
 

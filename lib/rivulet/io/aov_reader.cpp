@@ -16,6 +16,7 @@
 
 #include "rivulet/core/error.h"
 #include "rivulet/io/exr_threads.h"
+#include "rivulet/io/plate_header.h"
 
 namespace rivulet::io {
 
@@ -78,6 +79,14 @@ void check_exists(const std::string& path) {
     throw IoError(fmt::format("AOV '{}': file does not exist", path));
   if (!std::filesystem::is_regular_file(path, ec))
     throw IoError(fmt::format("AOV '{}': not a regular file", path));
+  // OpenEXR's C++ reader allocates what a damaged header asks for (a fuzzed string attribute of
+  // 2 GB took it past any timeout); OpenEXRCore's header check (plate_header.h) weighs every
+  // attribute against the file first.
+  try {
+    inspect_exr_header(path, PlateLimits{});
+  } catch (const Error& e) {
+    throw IoError(fmt::format("AOV '{}': {}", path, e.message()));
+  }
 }
 
 // OpenEXR throws its own exception types (Iex::BaseExc derives from std::exception).
