@@ -22,6 +22,7 @@
 #include "rivulet/core/output_check.h"
 #include "rivulet/field/aov_frame.h"
 #include "rivulet/field/height_field.h"
+#include "rivulet/io/aov_reader.h"
 #include "rivulet/io/aov_writer.h"
 #include "rivulet/io/vdb_writer.h"
 
