@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <unistd.h>
 
@@ -115,6 +116,33 @@ TEST(Checkpoint, AFolderOrFifoIsNamedNotRead) {
   }
   std::filesystem::remove_all(folder);
   EXPECT_THROW(checkpoint_config_hash("/dev/zero"), IoError);  // would read without end
+}
+
+// A count whose size in bytes wraps round 2^64 (found by the checkpoint fuzz target) passed the
+// size check and asked std::vector for 2^61 items: std::length_error, not a message.
+TEST(Checkpoint, ACountPastTheFileIsDamageEvenWhereItsSizeWrapsRound) {
+  const std::string path = temp_path("wrap");
+  Simulation sim(rainy());
+  write_checkpoint(path, sim.snapshot(), "h");
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // magic, version, the hash "h" (length and byte), ten numbers: the film's count follows.
+  const std::size_t film_count_at = 8 + 8 + 8 + 1 + 10 * 8;
+  for (int b = 0; b < 8; ++b) bytes[film_count_at + b] = b == 7 ? '\x20' : '\0';  // 2^61
+  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a 64 of all but the checksum
+  for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
+    hash ^= static_cast<unsigned char>(bytes[i]);
+    hash *= 1099511628211ull;
+  }
+  for (int b = 0; b < 8; ++b) bytes[bytes.size() - 8 + b] = static_cast<char>(hash >> (8 * b));
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    read_checkpoint(path, "h");
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": checkpoint is truncated or damaged");
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace

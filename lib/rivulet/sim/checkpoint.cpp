@@ -73,9 +73,13 @@ class Reader {
     pos_ += n;
     return s;
   }
+  // A count of items of `item_bytes` each that the rest of the data holds (divided, not
+  // multiplied: a damaged count times the size wrapped round to a small number).
   std::uint64_t count(std::uint64_t item_bytes) {
     const std::uint64_t n = u64();
-    need(n * item_bytes);
+    if (n > (data_.size() - pos_) / item_bytes) {
+      throw IoError(path_ + ": checkpoint is truncated or damaged");
+    }
     return n;
   }
   std::size_t pos() const { return pos_; }
