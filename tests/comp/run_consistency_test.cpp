@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "error_text.h"
+#include "rivulet/core/error.h"
 
 namespace rivulet::comp {
 namespace {
