@@ -26,7 +26,8 @@ void run_merge(benchmark::State& state, bool coincident) {
   for (std::size_t i = 0; i < n; ++i) {
     start[i].id = i + 1;
     start[i].volume_m3 = 4e-9;
-    // Scattered: a golden-ratio lattice over the pane, 1.0-1.6 mm radius drops mostly apart.
+    // Scattered: a golden-ratio lattice over the pane, 1 mm radius drops: apart at 10k and 50k,
+    // touching in chains at 200k.
     start[i].x_m = coincident
                        ? 0.25
                        : pane_m * ((i * 0.6180339887498949) - std::floor(i * 0.6180339887498949));
