@@ -144,6 +144,26 @@ TEST_F(VdbReaderTest, ANameLongerThanTheFileIsNamedBeforeItIsRead) {
   }
 }
 
+// The same for a metadata value (found by the fuzz target: info copied gigabytes for a minute).
+TEST_F(VdbReaderTest, AMetadataValueLongerThanTheFileIsNamedBeforeItIsRead) {
+  const std::string p = (dir / "meta.vdb").string();
+  openvdb::MetaMap meta;
+  meta.insertMeta("rivulet/version", openvdb::StringMetadata("0.1.0"));
+  openvdb::io::File(p).write({sphere("droplets", 0.5f, 0.1f)}, meta);
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string entry("\x0f\0\0\0rivulet/version\x06\0\0\0string", 29);
+  const std::size_t at = bytes.find(entry);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + entry.size(), 4, std::string("\xff\xff\xff\x7f", 4));
+  const std::string damaged = (dir / "damaged-meta.vdb").string();
+  std::ofstream(damaged, std::ios::binary) << bytes;
+  EXPECT_THAT(io_error(damaged, "droplets"),
+              HasSubstr("VDB '" + damaged +
+                        "' is damaged: metadata entry 0 has a field of "
+                        "2147483647 bytes"));
+}
+
 TEST_F(VdbReaderTest, EmptyMissingAndForeignFilesAreNamed) {
   const std::string empty = (dir / "empty.vdb").string();
   std::ofstream(empty).close();

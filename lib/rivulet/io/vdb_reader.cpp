@@ -84,6 +84,32 @@ void check_descriptor_names(std::istream& is, std::int64_t size, std::uint32_t f
   is.seekg(start);
 }
 
+// The same for the file's metadata (MetaMap::readMeta): a count, then per entry its name, its type
+// name and its value, each after its length; a damaged length of an unknown type's value had
+// OpenVDB copy gigabytes. Every length must fit in what is left of the file.
+void check_metadata_lengths(std::istream& is, std::int64_t size, const std::string& path) {
+  const std::streampos start = is.tellg();
+  std::int32_t count = 0;
+  is.read(reinterpret_cast<char*>(&count), sizeof count);
+  for (std::int32_t entry = 0; is && entry < count; ++entry) {
+    for (int field = 0; field < 3; ++field) {
+      std::uint32_t length = 0;
+      is.read(reinterpret_cast<char*>(&length), sizeof length);
+      if (!is) break;  // MetaMap::readMeta reports the end of the file
+      const std::int64_t left = size - static_cast<std::int64_t>(is.tellg());
+      if (static_cast<std::int64_t>(length) > left) {
+        throw IoError(fmt::format(
+            "VDB '{}' is damaged: metadata entry {} has a field of {} bytes with {} bytes left "
+            "in the file",
+            path, entry, length, left));
+      }
+      is.seekg(length, std::ios::cur);
+    }
+  }
+  is.clear();
+  is.seekg(start);
+}
+
 // Archive's readers are protected: this class is the one place that calls them.
 class MemoryArchive : public openvdb::io::Archive {
  public:
@@ -95,6 +121,7 @@ class MemoryArchive : public openvdb::io::Archive {
     openvdb::io::setVersion(is, libraryVersion(), fileVersion());
     openvdb::io::setDataCompression(is, compression());
     openvdb::MetaMap file_meta;
+    check_metadata_lengths(is, size, path);
     file_meta.readMeta(is);
     if (!inputHasGridOffsets()) return nullptr;  // a stream: see read_sequential_file
     const std::int32_t count = readGridCount(is);
