@@ -17,7 +17,9 @@ namespace {
 constexpr int kMaxResolution = 32768;
 constexpr int kDefaultWidth = 1024;
 constexpr double kDefaultVoxelMm = 0.25;
-constexpr double kMinVoxelMm = 0.001, kMaxVoxelMm = 100;
+// Below 0.02 mm OpenVDB refuses the transform (the cube of the voxel size, its scale's
+// determinant, falls under its 1e-15 tolerance: "Non-zero scale values required").
+constexpr double kMinVoxelMm = 0.02, kMaxVoxelMm = 100;
 
 }  // namespace
 
@@ -88,11 +90,11 @@ void SimOutputs::add_outputs(core::RunFiles& files, const std::vector<int>& fram
 
 void SimOutputs::setup_vdb(const std::vector<int>& frames) {
   if (options_.vdb.empty()) {
-    if (options_.voxel_mm != 0 || options_.vdb_velocity || options_.vdb_points)
+    if (options_.voxel_mm || options_.vdb_velocity || options_.vdb_points)
       throw UsageError("--voxel-mm, --vdb-velocity and --vdb-points need --vdb");
     return;
   }
-  const double voxel_mm = options_.voxel_mm == 0 ? kDefaultVoxelMm : options_.voxel_mm;
+  const double voxel_mm = options_.voxel_mm.value_or(kDefaultVoxelMm);
   if (!(voxel_mm >= kMinVoxelMm && voxel_mm <= kMaxVoxelMm))
     throw UsageError(fmt::format("--voxel-mm {}: expected a voxel size from {} to {} mm", voxel_mm,
                                  kMinVoxelMm, kMaxVoxelMm));

@@ -124,6 +124,46 @@ TEST_F(VdbReaderTest, ACutFileIsNamedAsCutAtAnyLength) {
   }
 }
 
+// A damaged length of a grid's name or type (found by the VDB fuzz target) made OpenVDB allocate
+// gigabytes and copy them into an exception's message: a minute and 2 GB for `rivulet info`.
+TEST_F(VdbReaderTest, ANameLongerThanTheFileIsNamedBeforeItIsRead) {
+  const std::string p = write("names.vdb", {sphere("fuzzgrid", 0.5f, 0.1f)});
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = bytes.find(std::string("\x08\0\0\0fuzzgrid", 12));
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t type_at = at + 12;  // the type name's length follows the unique name
+  for (const std::size_t field : {at, type_at}) {
+    std::string damaged = bytes;
+    damaged.replace(field, 4, std::string("\xff\xff\xff\x7f", 4));
+    const std::string cut = (dir / "damaged.vdb").string();
+    std::ofstream(cut, std::ios::binary) << damaged;
+    const std::string m = io_error(cut, "fuzzgrid");
+    EXPECT_THAT(m, HasSubstr("VDB '" + cut + "' is damaged: grid 0 has a name of 2147483647 bytes"))
+        << m;
+  }
+}
+
+// The same for a metadata value (found by the fuzz target: info copied gigabytes for a minute).
+TEST_F(VdbReaderTest, AMetadataValueLongerThanTheFileIsNamedBeforeItIsRead) {
+  const std::string p = (dir / "meta.vdb").string();
+  openvdb::MetaMap meta;
+  meta.insertMeta("rivulet/version", openvdb::StringMetadata("0.1.0"));
+  openvdb::io::File(p).write({sphere("droplets", 0.5f, 0.1f)}, meta);
+  std::ifstream in(p, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string entry("\x0f\0\0\0rivulet/version\x06\0\0\0string", 29);
+  const std::size_t at = bytes.find(entry);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + entry.size(), 4, std::string("\xff\xff\xff\x7f", 4));
+  const std::string damaged = (dir / "damaged-meta.vdb").string();
+  std::ofstream(damaged, std::ios::binary) << bytes;
+  EXPECT_THAT(io_error(damaged, "droplets"),
+              HasSubstr("VDB '" + damaged +
+                        "' is damaged: metadata entry 0 has a field of "
+                        "2147483647 bytes"));
+}
+
 TEST_F(VdbReaderTest, EmptyMissingAndForeignFilesAreNamed) {
   const std::string empty = (dir / "empty.vdb").string();
   std::ofstream(empty).close();

@@ -16,6 +16,7 @@
 #include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/comp/optics/pinned_optics.h"
 #include "rivulet/comp/optics/raytrace_optics.h"
+#include "rivulet/comp/run_consistency.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
@@ -112,7 +113,20 @@ void check_comp_outputs(const CompJob& job, const CompPlan& plan) {
   files.input("--corner-pin", job.corner_pin).input("--env", job.env);
   if (job.ocio) files.input("--ocio", *job.ocio);
   files.output("--out", core::FramePattern::parse(job.out), plan.frames);
+  files.output("--json", job.json);
   files.check({job.no_clobber});
+}
+
+// The `--env` image, read as plates are; its errors name it as what it is, not as a plate.
+io::Plate read_environment(const std::string& path) {
+  try {
+    return io::read_plate(path);
+  } catch (const IoError& e) {
+    std::string message = e.message();
+    const std::string plate = "plate '";
+    if (message.rfind(plate, 0) == 0) message = "--env image '" + message.substr(plate.size());
+    throw IoError(message);
+  }
 }
 
 // What every frame of a job shares, set up once after the plan: the colour system and the
@@ -157,7 +171,7 @@ class JobSetup {
     if (!job.env.empty()) {
       const std::string env_space = job.env_colorspace.empty() ? working : job.env_colorspace;
       colors.require_colorspace(env_space);
-      io::Plate env = io::read_plate(job.env);
+      io::Plate env = read_environment(job.env);
       convert_premultiplied(env, false, colors, env_space, ColorTarget{working, "", ""});
       look.environment = std::make_shared<const EnvironmentMap>(env);
     }
@@ -232,7 +246,8 @@ void check_aov_header(const CompJob& job, const io::AovHeader& header, const std
   }
 }
 
-FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame) {
+FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame,
+                      RunConsistency& consistency) {
   static const std::vector<field::AovChannel> kShadeChannels = {
       field::AovChannel::Mask, field::AovChannel::Thickness, field::AovChannel::NormalX,
       field::AovChannel::NormalY, field::AovChannel::NormalZ};
@@ -243,6 +258,7 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
     std::vector<field::AovChannel> channels = kShadeChannels;
     if (h == frame) channels.push_back(field::AovChannel::Wetness);
     aovs.push_back(io::read_aov_exr(setup.aov.expand(h), channels));
+    consistency.check_aov(aovs.back().header, setup.aov.expand(h));
   }
   FrameWater water;
   water.header = aovs.back().header;
@@ -356,7 +372,8 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
 
 // Renders frames[index]: plate, water, optics, shading, output, each step timed.
 CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const JobSetup& setup,
-                             DropletsPrefetch& droplets, std::size_t index) {
+                             DropletsPrefetch& droplets, std::size_t index,
+                             RunConsistency& consistency) {
   const int frame = plan.frames[index];
   CompFrameReport report;
   report.frame = frame;
@@ -364,11 +381,18 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
   with_context(fmt::format("frame {}", frame), [&] {
     auto clock = std::chrono::steady_clock::now();
     const io::Plate plate = read_working_plate(job, setup, frame);
+    consistency.check_plate(plate);
     report.plate_s = seconds_since(clock);
-    const FrameWater water = read_water(job, plan, setup, frame);
+    const FrameWater water = read_water(job, plan, setup, frame, consistency);
     report.trail_frames = water.frames;
     report.water_s = seconds_since(clock);
-    const FrameOptics optics(job, plan, frame, plate, water, droplets.take());
+    const openvdb::FloatGrid::Ptr droplet_grid = droplets.take();
+    if (droplet_grid) {
+      const auto hash = (*droplet_grid)[io::kAttrConfigHash];
+      consistency.check_vdb(hash ? hash->str() : "",
+                            core::FramePattern::parse(job.vdb).expand(frame));
+    }
+    const FrameOptics optics(job, plan, frame, plate, water, droplet_grid);
     droplets.start(index + 1);
     report.triangles = optics.triangles();
     report.optics_s = seconds_since(clock);
@@ -401,6 +425,16 @@ CompPlan plan_comp_job(const CompJob& job) {
   if (!job.out_color.display.empty() && job.out_color.view.empty()) {
     throw UsageError("--display needs --view");
   }
+  if (job.out_color.display.empty() && !job.out_color.view.empty()) {
+    throw UsageError("--view needs --display");
+  }
+  if (!job.out_color.display.empty() && !job.out_color.colorspace.empty()) {
+    throw UsageError(
+        "--display/--view and --out-colorspace both choose the output's colours: give one");
+  }
+  if (!(job.look.fog >= 0 && job.look.fog <= 1)) {  // NaN too
+    throw UsageError(fmt::format("--fog {}: expected a density from 0 to 1", job.look.fog));
+  }
   if (!job.env.empty() && !fs::exists(job.env)) {
     throw IoError(fmt::format("--env '{}' does not exist", job.env));
   }
@@ -410,6 +444,17 @@ CompPlan plan_comp_job(const CompJob& job) {
   plan.aov_frames = aov.frames_on_disk();
   if (plate.has_token()) plan.plate_frames = plate.frames_on_disk();
   plan.frames = job.frames.empty() ? plan.aov_frames : core::parse_frame_list(job.frames);
+  {
+    std::vector<int> sorted = plan.frames;
+    std::sort(sorted.begin(), sorted.end());
+    const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+    if (twice != sorted.end()) {
+      throw FrameError(
+          fmt::format("--frames '{}' names frame {} more than once (each frame is "
+                      "rendered once)",
+                      job.frames, *twice));
+    }
+  }
   if (plan.frames.empty()) {
     throw FrameError(fmt::format("no AOV frames found for '{}'", job.aov));
   }
@@ -472,8 +517,9 @@ std::vector<CompFrameReport> run_comp_job(
   droplets.start(0);
   const JobSetup setup(job, plan);
   std::vector<CompFrameReport> reports;
+  RunConsistency consistency;
   for (std::size_t index = 0; index < plan.frames.size(); ++index) {
-    reports.push_back(render_frame(job, plan, setup, droplets, index));
+    reports.push_back(render_frame(job, plan, setup, droplets, index, consistency));
     if (on_frame) on_frame(reports.back());
   }
   return reports;

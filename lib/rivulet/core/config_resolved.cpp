@@ -9,6 +9,7 @@
 
 #include "rivulet/core/config.h"
 #include "rivulet/core/config_tree.h"
+#include "rivulet/core/message_text.h"
 
 namespace rivulet::core {
 
@@ -44,7 +45,11 @@ std::string describe(const ConfigNode& node) {
   if (node.is_null()) return "nothing";
   if (node.is_map()) return "a map";
   if (node.is_sequence()) return "a list";
-  return "'" + node.text() + "'";
+  return "'" + shown(node.text()) + "'";
+}
+
+std::string shown(const std::string& text) {
+  return shortened(text, 64);
 }
 
 const ConfigNode* get_path(const ConfigNode& root, const std::string& key) {

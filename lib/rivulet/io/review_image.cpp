@@ -33,7 +33,18 @@ OIIO::ImageSpec float_spec(const RgbaImage& image) {
 
 void add_metadata(const ReviewImageOptions& options, OIIO::ImageSpec& spec) {
   if (!options.colorspace.empty()) spec.attribute("oiio:ColorSpace", options.colorspace);
-  if (!options.description.empty()) spec.attribute("ImageDescription", options.description);
+  // A JPEG comment holds at most 65533 bytes and libjpeg ends the process on a longer one: a
+  // description (the command line) is cut well below that, for every format alike.
+  constexpr std::size_t kMaxDescriptionBytes = 16384;
+  if (!options.description.empty()) {
+    std::string description = options.description;
+    if (description.size() > kMaxDescriptionBytes) {
+      std::size_t cut = kMaxDescriptionBytes;
+      while (cut > 0 && (static_cast<unsigned char>(description[cut]) & 0xC0) == 0x80) --cut;
+      description = description.substr(0, cut) + "…";
+    }
+    spec.attribute("ImageDescription", description);
+  }
   for (const auto& a : options.metadata) {
     if (const auto* tc = dynamic_cast<const Imf::TimeCodeAttribute*>(a.value.get())) {
       const unsigned int packed[2] = {tc->value().timeAndFlags(), tc->value().userData()};
@@ -106,9 +117,30 @@ void check_review_format(const std::string& path) {
       ext));
 }
 
+void check_review_bits(const std::string& path, int bits) {
+  if (bits == 0) return;
+  const std::string ext = extension_of(path);
+  struct Depths {
+    const char* name;
+    std::vector<int> bits;
+  };
+  const Depths depths = ext == ".jpg" || ext == ".jpeg" ? Depths{"JPEG", {8}}
+                        : ext == ".png"                 ? Depths{"PNG", {8, 16}}
+                        : ext == ".dpx"                 ? Depths{"DPX", {8, 10, 16}}
+                                                        : Depths{"TIFF", {8, 16}};
+  if (std::find(depths.bits.begin(), depths.bits.end(), bits) != depths.bits.end()) return;
+  if (depths.bits.size() == 1) {
+    throw UsageError(fmt::format("--bits {}: {} '{}' holds {} bits per channel only", bits,
+                                 depths.name, path, depths.bits[0]));
+  }
+  throw UsageError(fmt::format("--bits {}: {} '{}' holds {} bits per channel", bits, depths.name,
+                               path, fmt::join(depths.bits, " or ")));
+}
+
 void write_review_image(const std::string& path, const RgbaImage& image,
                         const ReviewImageOptions& options) {
   check_review_format(path);
+  check_review_bits(path, options.bits);
   const std::string ext = extension_of(path);
   const bool jpeg = ext == ".jpg" || ext == ".jpeg";
   const bool dpx = ext == ".dpx";

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
+#include "rivulet/core/message_text.h"
 #include "rivulet/io/vdb_reader.h"
 
 namespace rivulet::io {
@@ -98,9 +99,31 @@ json grid_json(const openvdb::GridBase& grid) {
 
 }  // namespace
 
+namespace {
+
+// Why openvdb::io::File could not read `path`, as the comp's reader (vdb_reader.h) says it: that
+// one checks every grid's offsets against the file's size, so a truncated file is called
+// truncated by `info` as by `comp`. Empty when it finds nothing wrong before the grids.
+std::string layout_problem(const std::string& path) {
+  const std::string no_such_grid(1, '\0');
+  try {
+    read_vdb_grid(path, no_such_grid);
+  } catch (const IoError& e) {
+    const std::string message = e.message();
+    if (message.find("has no grid") == std::string::npos) return message;
+  } catch (...) {
+  }
+  return "";
+}
+
+}  // namespace
+
 nlohmann::json vdb_file_info(const std::string& path) {
   openvdb::initialize();
   check_vdb_format_version(path);
+  // The comp's reader first: it checks the layout (names and grid offsets against the file's
+  // size) before anything is allocated from the file's numbers.
+  if (const std::string problem = layout_problem(path); !problem.empty()) throw IoError(problem);
   try {
     openvdb::io::File file(path);
     file.open(/*delayLoad=*/false);
@@ -120,7 +143,8 @@ nlohmann::json vdb_file_info(const std::string& path) {
   } catch (const std::bad_alloc&) {
     throw IoError(fmt::format("'{}' is a damaged OpenVDB file: it asks for too much memory", path));
   } catch (const std::exception& e) {
-    throw IoError(fmt::format("'{}' is not a readable OpenVDB file: {}", path, e.what()));
+    throw IoError(
+        fmt::format("'{}' is not a readable OpenVDB file: {}", path, core::shortened(e.what())));
   }
 }
 

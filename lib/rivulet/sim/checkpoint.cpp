@@ -1,6 +1,8 @@
 // Checkpoint files: portable binary serialisation of SimState (DESIGN.md "Determinism").
 #include "rivulet/sim/checkpoint.h"
 
+#include <sys/stat.h>
+
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -71,9 +73,13 @@ class Reader {
     pos_ += n;
     return s;
   }
+  // A count of items of `item_bytes` each that the rest of the data holds (divided, not
+  // multiplied: a damaged count times the size wrapped round to a small number).
   std::uint64_t count(std::uint64_t item_bytes) {
     const std::uint64_t n = u64();
-    need(n * item_bytes);
+    if (n > (data_.size() - pos_) / item_bytes) {
+      throw IoError(path_ + ": checkpoint is truncated or damaged");
+    }
     return n;
   }
   std::size_t pos() const { return pos_; }
@@ -90,6 +96,11 @@ class Reader {
 constexpr std::uint64_t kDropBytes = 8 * 14;
 
 std::string read_all(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    throw IoError(path + (S_ISDIR(st.st_mode) ? ": is a folder, not a checkpoint file"
+                                              : ": is not a regular file, not a checkpoint"));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path + ": cannot open checkpoint");
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
