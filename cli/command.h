@@ -19,7 +19,8 @@ struct CommonOptions {
   bool quiet = false;        ///< -q: no progress, no summary
   int threads = 0;           ///< --threads N (0: all cores)
   std::string json_path;     ///< --json FILE: machine-readable summary
-  std::string command_line;  ///< the whole command line, for output metadata
+  std::string command_line;  ///< the whole command line, shell-quoted (rerunnable), for metadata
+  std::vector<std::string> arguments;  ///< argv as given, for the --json summary
 };
 
 /// Adds a subcommand to `app`. The subcommand's callback does the work and throws
@@ -31,8 +32,14 @@ int register_command(const std::string& name, CommandSetup setup);
 /// All registered commands, sorted by name.
 std::vector<std::pair<std::string, CommandSetup>>& registered_commands();
 
-/// Writes `summary` to common.json_path if one was given (atomically).
+/// Writes `summary` to common.json_path if one was given (atomically), with "status": "ok",
+/// "version" and "arguments" added (docs/cli.md "Machine-readable summary").
 void write_json_summary(const CommonOptions& common, const nlohmann::json& summary);
+
+/// Exit status of a command that failed (docs/cli.md "Exit status"): 2 for a usage error (the
+/// command line is wrong), 1 for any other error.
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitFailure = 1;
 
 }  // namespace rivulet::cli
 

@@ -88,9 +88,18 @@ void run(CompCliOptions& o, const CommonOptions& common) {
   job.command_line = common.command_line;
   const comp::CompPlan plan = comp::plan_comp_job(job);
   core::Progress progress("frame", static_cast<int>(plan.frames.size()), common.quiet);
+  progress.set_command("comp");
   nlohmann::json frames = nlohmann::json::array();
   const auto reports = comp::run_comp_job(job, [&](const comp::CompFrameReport& r) {
-    progress.step(std::to_string(r.frame));
+    if (common.verbosity > 0) {
+      progress.note(
+          fmt::format("frame {}: plate {:.2f} s, water {:.2f} s, optics {:.2f} s, shade "
+                      "{:.2f} s, write {:.2f} s; {} wet pixels, {} trail frames",
+                      r.frame, r.plate_s, r.water_s, r.optics_s, r.shade_s, r.write_s, r.wet_pixels,
+                      r.trail_frames));
+    }
+    progress.frame_done(r.frame, r.output,
+                        r.plate_s + r.water_s + r.optics_s + r.shade_s + r.write_s);
     frames.push_back({{"frame", r.frame},
                       {"output", r.output},
                       {"wet_pixels", r.wet_pixels},

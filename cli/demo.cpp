@@ -23,6 +23,7 @@
 #include "cli/demo/street_plate.h"
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
+#include "rivulet/core/progress.h"
 
 namespace rivulet::cli {
 namespace {
@@ -162,10 +163,15 @@ class DemoRun {
     spec.drift_x_px = 2.0 * res_.height / 720.0;
     spec.drift_y_px = 0.0;
     const StreetPlate plate(spec);
+    core::Progress progress("plate frame", options_.frames, common_.quiet);
+    progress.set_command("demo");
     tbb::parallel_for(1, options_.frames + 1, [&](int frame) {
-      write_plate_exr(path(fmt::format("plate/street.{:04d}.exr", frame)), plate.render(frame),
-                      frame);
+      const auto frame_start = std::chrono::steady_clock::now();
+      const std::string file = path(fmt::format("plate/street.{:04d}.exr", frame));
+      write_plate_exr(file, plate.render(frame), frame);
+      progress.frame_done(frame, file, seconds_since(frame_start));
     });
+    progress.finish();
     stages_.push_back({"plate",
                        seconds_since(start),
                        {},
@@ -209,6 +215,7 @@ class DemoRun {
       argv.push_back(std::to_string(common_.threads));
     }
     if (common_.quiet) argv.push_back("-q");
+    for (int v = 0; v < common_.verbosity; ++v) argv.push_back("-v");
     argv.insert(argv.end(), args.begin(), args.end());
     const std::vector<std::string> missing = missing_options(root_, name, args);
     if (!missing.empty()) {

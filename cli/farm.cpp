@@ -159,6 +159,7 @@ void run_submit(const FarmOptions& o, const CommonOptions& common) {
   const std::string scheduler = scheduler_of(o, common);
   const Manifest m = farm::make_job_graph(shot, job_dir_of(o, shot), self_executable());
   farm::write_job_folder(m);
+  if (common.verbosity > 0) fmt::print("{}", farm::describe_job_graph(m));
   nlohmann::json summary = {
       {"command", "farm submit"}, {"scheduler", scheduler}, {"jobDir", m.job_dir}};
   dispatch(m, all_tasks(m), scheduler, o, common, summary);

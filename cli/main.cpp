@@ -1,12 +1,16 @@
 // The `rivulet` executable: common options, subcommand dispatch, error reporting
-// ("rivulet ERROR: ..." on stderr, then the command line, exit 1), --version.
+// ("rivulet ERROR: ..." on stderr, then the command line; exit 2 for usage errors, 1 for others,
+// and the --json summary written on failure too: docs/cli.md), --version.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
 #include <oneapi/tbb/global_control.h>
 
+#include "cli/child_process.h"
 #include "cli/command.h"
 #include "cli/library_versions.h"
 #include "rivulet/core/atomic_file.h"
@@ -26,12 +30,54 @@ int register_command(const std::string& name, CommandSetup setup) {
   return static_cast<int>(registered_commands().size());
 }
 
+namespace {
+
+// "status", "version" and "arguments" of every summary, in front of the command's own keys.
+nlohmann::json with_run_fields(const CommonOptions& common, const nlohmann::json& summary,
+                               const std::string& status) {
+  nlohmann::json out = {
+      {"status", status}, {"version", version()}, {"arguments", common.arguments}};
+  for (const auto& [key, value] : summary.items()) out[key] = value;
+  return out;
+}
+
+// A failed run writes its summary only where that cannot destroy a file that is not one: the
+// path is free, or holds an earlier summary (a JSON object with a "status" or "command").
+bool may_write_failure_summary(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(path, ec);
+  if (st.type() == fs::file_type::not_found) return true;
+  if (ec || st.type() != fs::file_type::regular) return false;
+  std::ifstream in(path);
+  const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+  return old.is_object() && (old.contains("status") || old.contains("command"));
+}
+
+}  // namespace
+
 void write_json_summary(const CommonOptions& common, const nlohmann::json& summary) {
   if (common.json_path.empty()) return;
-  core::write_file_atomically(common.json_path, summary.dump(2) + "\n");
+  core::write_file_atomically(common.json_path,
+                              with_run_fields(common, summary, "ok").dump(2) + "\n");
 }
 
 namespace {
+
+// The --json summary of a failed run: status "error", the message and the exit status. Never
+// throws (the run already failed; its own message is what counts).
+void write_failure_summary(const CommonOptions& common, const std::string& command,
+                           const std::string& message, int exit_status) {
+  if (common.json_path.empty()) return;
+  try {
+    if (!may_write_failure_summary(common.json_path)) return;
+    nlohmann::json summary = {{"error", message}, {"exit_status", exit_status}};
+    if (!command.empty()) summary["command"] = command;
+    core::write_file_atomically(common.json_path,
+                                with_run_fields(common, summary, "error").dump(2) + "\n");
+  } catch (const std::exception&) {
+  }
+}
 
 std::string version_text() {
   std::string text = fmt::format("rivulet {}\n", version());
@@ -41,30 +87,56 @@ std::string version_text() {
   return text;
 }
 
-std::string join_args(int argc, char** argv) {
-  std::string s;
-  for (int i = 0; i < argc; ++i) {
-    if (i) s += ' ';
-    s += argv[i];
+// The first word of `words` that looks like an option ("--frmes"), or "".
+std::string first_option_word(const std::vector<std::string>& words) {
+  for (const std::string& w : words) {
+    if (w.size() > 1 && w[0] == '-' && w != "--") return w;
   }
-  return s;
+  return {};
 }
 
-// CLI11's message, but "unknown option '--x'" for an unknown option and, for a word that is no
-// command, "unknown command 'X'; did you mean 'Y'? (commands: ...)".
+// The name of the command given (its first subcommand), or "".
+std::string command_name(const CLI::App& app) {
+  const auto subcommands = app.get_subcommands();
+  return subcommands.empty() ? std::string() : subcommands.front()->get_name();
+}
+
+// "unknown option '--frmes' for 'sim'; did you mean '--frames'?" (the command's options, then
+// the common ones, are the candidates).
+std::string unknown_option_text(const CLI::App& app, const std::string& word) {
+  const auto subcommands = app.get_subcommands();
+  std::vector<std::string> names;
+  for (const CLI::App* scope : {subcommands.empty() ? &app : subcommands.front(), &app}) {
+    for (const CLI::Option* option : scope->get_options()) {
+      for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+    }
+  }
+  std::string text = fmt::format("unknown option '{}'", word);
+  if (!subcommands.empty()) text += " for '" + subcommands.front()->get_name() + "'";
+  const std::string best = word.rfind("--", 0) == 0 ? core::nearest_name(word, names) : "";
+  if (!best.empty()) text += fmt::format("; did you mean '{}'?", best);
+  return text;
+}
+
+// CLI11's message, but "unknown option '--x'" for an unknown option (also where a typo left a
+// required option missing: the typo is what to name) and, for a word that is no command,
+// "unknown command 'X'; did you mean 'Y'? (commands: ...)".
 std::string parse_error_text(const CLI::App& app, const CLI::ParseError& e) {
-  const std::vector<std::string> extras = app.remaining();
+  std::vector<std::string> extras = app.remaining();
+  if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
+    for (const CLI::App* sub : app.get_subcommands()) {
+      const std::vector<std::string> more = sub->remaining();
+      extras.insert(extras.end(), more.begin(), more.end());
+    }
+    const std::string typo = first_option_word(extras);
+    return typo.empty() ? std::string(e.what()) : unknown_option_text(app, typo);
+  }
   if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr || extras.empty() ||
       extras.front().empty()) {
     return e.what();
   }
   const std::string& word = extras.front();
-  if (word[0] == '-') {
-    return fmt::format("unknown option '{}'{}", word,
-                       app.get_subcommands().empty()
-                           ? ""
-                           : " for '" + app.get_subcommands().front()->get_name() + "'");
-  }
+  if (word[0] == '-') return unknown_option_text(app, word);
   if (!app.get_subcommands().empty()) return e.what();
   std::string text = fmt::format("unknown command '{}'", word);
   std::vector<std::string> names;
@@ -75,15 +147,27 @@ std::string parse_error_text(const CLI::App& app, const CLI::ParseError& e) {
   return text;
 }
 
+// "rivulet ERROR: MESSAGE" and the command line on stderr, the failure summary; returns `status`.
+int report_failure(const CLI::App& app, const CommonOptions& common, const std::string& message,
+                   int status) {
+  std::cerr << "rivulet ERROR: " << message << "\n  command: " << common.command_line << "\n";
+  write_failure_summary(common, command_name(app), message, status);
+  return status;
+}
+
 }  // namespace
 
 int run(int argc, char** argv) {
   CLI::App app{"rivulet: water on glass for film pipelines (simulate, write AOVs/VDBs, composite)",
                "rivulet"};
   app.require_subcommand(0, 1);
+  app.footer(
+      "Exit status: 0 done, 1 runtime error, 2 usage error. --json FILE is written on failure "
+      "too.\nLogs, exit status and --json: docs/index.md.");
   app.fallthrough();
   CommonOptions common;
-  common.command_line = join_args(argc, argv);
+  common.arguments.assign(argv, argv + argc);
+  common.command_line = shell_quote(common.arguments);
   app.set_version_flag(
       "--version", [] { return version_text(); },
       "Print the version of rivulet "
@@ -123,18 +207,17 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "rivulet ERROR: " << parse_error_text(app, e) << "\n";
+    const std::string message = parse_error_text(app, e);
+    std::cerr << "rivulet ERROR: " << message << "\n";
     std::cerr << "usage: rivulet [OPTIONS] COMMAND [ARGS]  (rivulet --help lists the commands)\n";
-    return e.get_exit_code() == 0 ? 2 : e.get_exit_code();
-  } catch (const Error& e) {
-    std::cerr << "rivulet ERROR: " << e.what() << "\n  command: " << common.command_line << "\n";
-    return 1;
+    write_failure_summary(common, command_name(app), message, kExitUsage);
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    return report_failure(app, common, e.what(), kExitUsage);
   } catch (const std::bad_alloc&) {
-    std::cerr << "rivulet ERROR: out of memory\n  command: " << common.command_line << "\n";
-    return 1;
+    return report_failure(app, common, "out of memory", kExitFailure);
   } catch (const std::exception& e) {
-    std::cerr << "rivulet ERROR: " << e.what() << "\n  command: " << common.command_line << "\n";
-    return 1;
+    return report_failure(app, common, e.what(), kExitFailure);
   }
   return 0;
 }

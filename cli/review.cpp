@@ -2,6 +2,7 @@
 // review images, with optional burn-in, a contact sheet, and an MP4 made by Debian's ffmpeg run
 // without a shell (DESIGN.md "Colour", "Compositing" step 8).
 #include <unistd.h>
+#include <chrono>
 
 #include <filesystem>
 #include <iostream>
@@ -261,8 +262,10 @@ void run_review(const ReviewOptions& o, const CommonOptions& common) {
   long nonfinite = 0;
   double fps = 24.0;
   core::Progress progress("frame", static_cast<int>(frames.size()), common.quiet);
+  progress.set_command("review");
   for (std::size_t n = 0; n < frames.size(); ++n) {
     const int frame = frames[n];
+    const auto start = std::chrono::steady_clock::now();
     io::PlateSource source = io::PlateSource::File;
     const io::Plate plate = sequence.read(frame, &source);
     if (n == 0) fps = frame_rate(o, plate);
@@ -283,7 +286,17 @@ void run_review(const ReviewOptions& o, const CommonOptions& common) {
       io::write_review_image(movie_frames->file(n), image, png);
     }
     if (!o.contact_sheet.empty()) sheet.add(image, fmt::format("{}", frame));
-    progress.step(std::to_string(frame));
+    if (common.verbosity > 0) {
+      progress.note(fmt::format("frame {}: {} ({}x{}, {}) through {} / {}", frame,
+                                sequence.path_of(frame), plate.data_window.width(),
+                                plate.data_window.height(), c.in_space, c.display, c.view));
+    }
+    progress.frame_done(
+        frame,
+        !outputs.frames.empty() ? outputs.frames[n]
+        : movie_frames          ? o.movie
+                                : o.contact_sheet,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress.finish();
   if (!o.contact_sheet.empty()) {

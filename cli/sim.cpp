@@ -130,6 +130,24 @@ class PhaseTimer {
   std::chrono::steady_clock::time_point last_;
 };
 
+// -v: what a frame holds, e.g. "frame 12: 340 drops (25 moving), 812.4 uL, coverage 0.061".
+std::string frame_detail(const sim::FrameStats& s) {
+  return fmt::format(
+      "frame {}: {} drops ({} moving), {:.1f} uL in drops, {:.1f} uL of film, "
+      "coverage {:.3f}",
+      s.frame, s.drops, s.moving, s.drops_m3 * 1e9, s.film_m3 * 1e9, s.coverage);
+}
+
+// Simulates the frames before `first_output` that the state of that frame needs (from the
+// config's first simulated frame, or the checkpoint's next), saying so: "preroll 1-1000".
+void preroll(sim::Simulation& sim, int first_output, core::Progress& progress) {
+  const std::int64_t from = sim.frame() + 1, to = first_output - 1;
+  if (to < from) return;
+  progress.note(fmt::format("preroll {}-{} ({} frames, {:.1f} s, before frame {})", from, to,
+                            to - from + 1, (to - from + 1) / sim.params().time.fps, first_output));
+  with_context(fmt::format("preroll frame {}-{}", from, to), [&] { sim.advance_to(to); });
+}
+
 void run_sim(const SimOptions& o, const CommonOptions& common) {
   PhaseTimer timer(common.verbosity > 0);
   core::Config config = core::Config::load_file(o.config);
@@ -165,6 +183,7 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   const std::vector<std::pair<const char*, const std::string*>> map_keys = {
       {"surface.affinity_map", &params.surface.affinity_map},
       {"rain.emit_mask", &params.rain.emit_mask},
+      {"surface.run_mask", &params.surface.run_mask},
       {"wind.flow_map", &params.wind.flow_map}};
   core::RunFiles files;
   files.input("--config", o.config).input("--resume", o.resume);
@@ -178,6 +197,7 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   sim::SimMaps maps;
   maps.affinity = load_map_for("surface.affinity_map", config, params.surface.affinity_map);
   maps.emit_mask = load_map_for("rain.emit_mask", config, params.rain.emit_mask);
+  maps.run_mask = load_map_for("surface.run_mask", config, params.surface.run_mask);
   maps.flow = load_map_for("wind.flow_map", config, params.wind.flow_map);
   sim::Simulation sim(params, std::move(maps));
 
@@ -194,12 +214,17 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
     });
   }
 
-  nlohmann::json summary = {{"config_hash", hash}, {"frames", nlohmann::json::array()}};
+  nlohmann::json summary = {
+      {"command", "sim"}, {"config_hash", hash}, {"frames", nlohmann::json::array()}};
   if (!common.json_path.empty()) summary["config"] = yaml_to_json(resolved.tree());
   timer("set up");
   core::Progress progress("frame", static_cast<int>(frames.size()), common.quiet);
+  progress.set_command("sim");
+  preroll(sim, frames.front(), progress);
+  timer("preroll");
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const int frame = frames[k];
+    const auto start = std::chrono::steady_clock::now();
     with_context(fmt::format("frame {}", frame), [&] {
       sim.advance_to(frame);
       if (points) core::write_file_atomically(points->expand(frame), points_csv(sim));
@@ -213,8 +238,15 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
         sim::write_checkpoint(checkpoint->expand(frame), sim.snapshot(), hash);
       }
     });
-    summary["frames"].push_back(frame_json(sim.stats()));
-    progress.step();
+    const sim::FrameStats stats = sim.stats();
+    summary["frames"].push_back(frame_json(stats));
+    if (common.verbosity > 0) progress.note(frame_detail(stats));
+    std::string path = outputs.frame_path(frame);
+    if (path.empty() && points) path = points->expand(frame);
+    if (path.empty() && checkpoint) path = checkpoint->expand(frame);
+    progress.frame_done(
+        frame, path,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress.finish();
   timer("simulated");

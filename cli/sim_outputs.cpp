@@ -9,6 +9,7 @@
 #include "rivulet/core/error.h"
 #include "rivulet/core/version.h"
 #include "rivulet/field/height_field.h"
+#include "rivulet/sim/on_pane.h"
 
 namespace rivulet::cli {
 
@@ -45,6 +46,10 @@ void add_sim_output_options(CLI::App& cmd, SimOutputOptions& o) {
   cmd.add_flag("--vdb-velocity", o.vdb_velocity, "Also write the `velocity` grid into the VDB");
   cmd.add_flag("--vdb-points", o.vdb_points,
                "Also write the drops as OpenVDB points (`drops`: P, v, volume, id) into the VDB");
+  cmd.add_option("--vdb-names", o.vdb_names,
+                 "Grid and attribute names: rivulet (velocity; P, v, volume, id) or houdini (vel; "
+                 "P, v, volume, id, pscale)")
+      ->check(CLI::IsMember({"rivulet", "houdini"}));
   cmd.add_flag("--no-clobber", o.no_clobber, "Refuse to overwrite existing output files");
 }
 
@@ -88,8 +93,9 @@ void SimOutputs::add_outputs(core::RunFiles& files, const std::vector<int>& fram
 
 void SimOutputs::setup_vdb(const std::vector<int>& frames) {
   if (options_.vdb.empty()) {
-    if (options_.voxel_mm != 0 || options_.vdb_velocity || options_.vdb_points)
-      throw UsageError("--voxel-mm, --vdb-velocity and --vdb-points need --vdb");
+    if (options_.voxel_mm != 0 || options_.vdb_velocity || options_.vdb_points ||
+        !options_.vdb_names.empty())
+      throw UsageError("--voxel-mm, --vdb-velocity, --vdb-points and --vdb-names need --vdb");
     return;
   }
   const double voxel_mm = options_.voxel_mm == 0 ? kDefaultVoxelMm : options_.voxel_mm;
@@ -99,13 +105,16 @@ void SimOutputs::setup_vdb(const std::vector<int>& frames) {
   vdb_options_.voxel_m = voxel_mm * 1e-3;
   vdb_options_.velocity = options_.vdb_velocity;
   vdb_options_.points = options_.vdb_points;
+  vdb_options_.houdini_names = options_.vdb_names == "houdini";
   vdb_ = core::output_pattern("--vdb", options_.vdb, frames.size());
 }
 
 void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
                              int frame) {
   if (!any()) return;
-  const field::HeightField height(drops, &grid);
+  const std::vector<sim::Droplet> on_glass =
+      sim::drops_on_pane(drops, context_.pane_width_m, context_.pane_height_m);
+  const field::HeightField height(on_glass, &grid);
   const io::AovHeader h = header_of(frame);
   if (vdb_) io::write_vdb(vdb_->expand(frame), height, h, vdb_options_);
   if (!aov_) return;
@@ -115,6 +124,12 @@ void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::
   const field::RasterSpec raster{width_, height_, context_.pane_width_m, context_.pane_height_m};
   field::rasterise_aovs(height, &grid, raster, ao, planes_);
   io::write_aov_exr(aov_->expand(frame), planes_, h, compression_);
+}
+
+std::string SimOutputs::frame_path(int frame) const {
+  if (aov_) return aov_->expand(frame);
+  if (vdb_) return vdb_->expand(frame);
+  return {};
 }
 
 io::AovHeader SimOutputs::header_of(int frame) const {
@@ -143,6 +158,7 @@ nlohmann::json SimOutputs::summary() const {
     j["voxelMm"] = vdb_options_.voxel_m * 1e3;
     j["vdbVelocity"] = vdb_options_.velocity;
     j["vdbPoints"] = vdb_options_.points;
+    j["vdbNames"] = vdb_options_.houdini_names ? "houdini" : "rivulet";
   }
   return j;
 }

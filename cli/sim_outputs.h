@@ -38,12 +38,13 @@ struct SimOutputOptions {
   double voxel_mm = 0;        ///< --voxel-mm (0: not given, 0.25)
   bool vdb_velocity = false;  ///< --vdb-velocity: also the velocity grid
   bool vdb_points = false;    ///< --vdb-points: also the drops as OpenVDB points
+  std::string vdb_names;      ///< --vdb-names rivulet|houdini ("": rivulet)
   // shared by every output
   bool no_clobber = false;  ///< --no-clobber: refuse to overwrite existing outputs
 };
 
 /// Adds --aov, --resolution, --compression, --vdb, --voxel-mm, --vdb-velocity, --vdb-points,
-/// --no-clobber to `cmd`.
+/// --vdb-names, --no-clobber to `cmd`.
 void add_sim_output_options(CLI::App& cmd, SimOutputOptions& options);
 
 /// What the writers need to know about the pane and the run (from the sim's params).
@@ -75,6 +76,8 @@ class SimOutputs {
   void write_frame(const sim::Simulation& sim, int frame) {
     write_frame(sim.drops(), sim.grid(), frame);
   }
+  /// The first file written for `frame` (the AOV, else the VDB), or "" when none is.
+  std::string frame_path(int frame) const;
   /// {"aov": pattern, "resolution": [w, h], "compression": name, "vdb": pattern, "voxelMm",
   /// "vdbVelocity", "vdbPoints"} for the --json summary.
   nlohmann::json summary() const;

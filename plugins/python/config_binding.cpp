@@ -95,6 +95,7 @@ sim::SimMaps LoadedConfig::load_maps() const {
   sim::SimMaps maps;
   maps.affinity = load_map_for("surface.affinity_map", path, params.surface.affinity_map);
   maps.emit_mask = load_map_for("rain.emit_mask", path, params.rain.emit_mask);
+  maps.run_mask = load_map_for("surface.run_mask", path, params.surface.run_mask);
   maps.flow = load_map_for("wind.flow_map", path, params.wind.flow_map);
   if (!maps.flow.empty() && maps.flow.channels < 2)
     throw IoError(

@@ -30,6 +30,7 @@
 #include "rivulet/io/aov_writer.h"
 #include "rivulet/io/vdb_writer.h"
 #include "rivulet/sim/checkpoint.h"
+#include "rivulet/sim/on_pane.h"
 #include "rivulet/sim/simulation.h"
 
 namespace py = pybind11;
@@ -179,7 +180,8 @@ class PySimulation {
     options.points = points;
     py::gil_scoped_release nogil;
     std::lock_guard<std::mutex> lock(mutex_);
-    const field::HeightField height(sim_->drops(), &sim_->grid());
+    const std::vector<sim::Droplet> drops = on_glass();
+    const field::HeightField height(drops, &sim_->grid());
     io::write_vdb(path, height, header(command_line), options);
   }
 
@@ -218,6 +220,12 @@ class PySimulation {
     }
   }
 
+  // The drops on the glass (sim/on_pane.h), as `rivulet sim` writes them.
+  std::vector<sim::Droplet> on_glass() const {
+    const sim::SimParams& p = config_->params;
+    return sim::drops_on_pane(sim_->drops(), p.pane.width_m, p.pane.height_m);
+  }
+
   field::AovFrame rasterise(const std::optional<std::pair<int, int>>& resolution) const {
     const sim::PaneParams& pane = config_->params.pane;
     int w = kDefaultAovWidth;
@@ -228,7 +236,8 @@ class PySimulation {
     if (w < 1 || h < 1 || w > kMaxResolution || h > kMaxResolution)
       throw UsageError(fmt::format("resolution ({}, {}): expected 1 to {} pixels each way", w, h,
                                    kMaxResolution));
-    const field::HeightField height(sim_->drops(), &sim_->grid());
+    const std::vector<sim::Droplet> drops = on_glass();
+    const field::HeightField height(drops, &sim_->grid());
     field::AovOptions options;
     options.face = face();
     options.fps = config_->params.time.fps;

@@ -7,7 +7,9 @@
 //    may use what an earlier one wrote; `rivulet` is the binary under test;
 //  - `../shared` from that folder is the shared/ folder with the test plates: an example that
 //    names it is skipped when the plates are absent;
-//  - `<!-- docs-test: skip -->` on the line before a fence leaves that block out (say why).
+//  - `<!-- docs-test: skip -->` on the line before a fence leaves that block out (say why);
+//  - an example must write what it names: after it ran, every frame pattern given to --aov,
+//    --vdb, --points, --checkpoint or --out (with `#`) has at least one file.
 #include <algorithm>
 #include <filesystem>
 #include <regex>
@@ -85,6 +87,34 @@ bool shared_plates_present() {
   return fs::is_directory(fs::path(RIVULET_SHARED_DIR) / "plates");
 }
 
+// The frame patterns an example names as outputs (--aov, --vdb, --points, --checkpoint, --out
+// with `#`), where they can be read plainly (no quotes or variables).
+std::vector<std::string> named_patterns(const std::string& script) {
+  static const std::regex option(R"(--(aov|vdb|points|checkpoint|out)[ =]([^\s'"$]+))");
+  std::vector<std::string> out;
+  for (std::sregex_iterator it(script.begin(), script.end(), option), end; it != end; ++it) {
+    const std::string pattern = (*it)[2];
+    if (pattern.find('#') != std::string::npos) out.push_back(pattern);
+  }
+  return out;
+}
+
+// True when a file of `pattern` (`#` one digit each) exists under `work`.
+bool pattern_has_a_file(const fs::path& work, const std::string& pattern) {
+  const fs::path p = work / pattern;
+  std::string re;
+  for (const char c : p.filename().string()) {
+    static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
+    re += c == '#' ? std::string("[0-9-]") : std::regex_replace(std::string(1, c), special, "\\$&");
+  }
+  const std::regex name(re);
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(p.parent_path(), ec)) {
+    if (std::regex_match(e.path().filename().string(), name)) return true;
+  }
+  return false;
+}
+
 /// Runs the examples of one file in `root`/work; returns one message per failure (the first
 /// failure stops the file, since later examples may need its outputs).
 std::vector<std::string> run_examples(const std::vector<Example>& examples, const fs::path& root,
@@ -108,6 +138,12 @@ std::vector<std::string> run_examples(const std::vector<Example>& examples, cons
                          std::to_string(r.status) + "\n--- example:\n" + ex.script +
                          "--- output:\n" + tail);
       break;
+    }
+    for (const std::string& pattern : named_patterns(ex.script)) {
+      if (!pattern_has_a_file(work, pattern)) {
+        failures.push_back(ex.file + ":" + std::to_string(ex.line) + ": example names " + pattern +
+                           " but wrote no file of it");
+      }
     }
   }
   return failures;
@@ -198,6 +234,33 @@ TEST(DocsExampleRules, AFailingExampleIsReportedWithItsFileAndLine) {
   EXPECT_NE(failures[0].find("no-such-option"), std::string::npos) << failures[0];
   EXPECT_TRUE(fs::exists(root.path() / "work" / "version.txt"))
       << "examples run in order in one folder";
+}
+
+TEST(DocsExampleRules, AnExampleMustWriteTheOutputsItNames) {
+  const std::string md =
+      "```sh\nrivulet --version > v.0001.txt\n: --out v.####.txt --vdb w.####.vdb\n```\n";
+  TempDir root("docs-rules");
+  int skipped = 0;
+  const std::vector<std::string> failures =
+      run_examples(extract_examples(md, "g.md"), root.path(), &skipped);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_NE(failures[0].find("g.md:1: example names w.####.vdb but wrote no file of it"),
+            std::string::npos)
+      << failures[0];
+}
+
+TEST(DocsExampleRules, ReadmeSimExampleWritesAovsAndVdbs) {
+  const std::vector<Example> examples =
+      extract_examples(read_text(fs::path(RIVULET_SOURCE_DIR) / "README.md"), "README.md");
+  bool found = false;
+  for (const Example& ex : examples) {
+    if (ex.script.find("rivulet sim ") == std::string::npos) continue;
+    found = true;
+    // "every frame gets an AOV EXR and a VDB level set of the drops", says the README
+    EXPECT_NE(ex.script.find("--aov "), std::string::npos) << ex.script;
+    EXPECT_NE(ex.script.find("--vdb "), std::string::npos) << ex.script;
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST(DocsExampleRules, ExamplesRunInOneFolderInOrder) {

@@ -9,6 +9,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <openvdb/openvdb.h>
+#include <openvdb/points/PointAttribute.h>
+#include <openvdb/points/PointCount.h>
+#include <openvdb/points/PointDataGrid.h>
+
 #include "shell_run.h"
 
 namespace rivulet::test {
@@ -78,7 +83,7 @@ TEST(SimVdb, VdbOptionsWithoutVdbAreRefused) {
                             "rivulet sim --config c.yaml --frames 1 --voxel-mm 0.5\n",
                             config("far")),
                 dir.path());
-  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_EQ(r.status, 2) << r.output;  // a usage error
   EXPECT_NE(r.output.find("need --vdb"), std::string::npos) << r.output;
 }
 
@@ -108,6 +113,103 @@ TEST(SimVdb, InfoTiesTheVdbToItsConfigByHash) {
       EXPECT_EQ(g["attributes"].size(), 4u);  // P, id, v, volume
     } else {
       EXPECT_EQ(g["name"], "velocity");
+    }
+  }
+}
+
+// --vdb-names houdini: the velocity grid is `vel` and the points carry `pscale`, the contact
+// radius of each drop (a = 2.149 mm for the 10 uL drop at 60 degrees).
+TEST(SimVdb, HoudiniNamesVelAndPscale) {
+  TempDir dir("sim-vdb-houdini");
+  const ShellResult r = run_shell(
+      fmt::format("cat > c.yaml <<'EOF'\n{}EOF\n"
+                  "rivulet sim --config c.yaml --frames 1 --vdb out.####.vdb --vdb-points "
+                  "--vdb-velocity --vdb-names houdini -q\n",
+                  config("far")),
+      dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  openvdb::initialize();
+  openvdb::io::File file((dir.path() / "out.0001.vdb").string());
+  file.open();
+  std::vector<std::string> names;
+  for (auto it = file.beginName(); it != file.endName(); ++it) names.push_back(it.gridName());
+  EXPECT_EQ(names, (std::vector<std::string>{"droplets", "vel", "drops"}));
+  const auto points = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(file.readGrid("drops"));
+  ASSERT_TRUE(points);
+  auto leaf = points->tree().cbeginLeaf();
+  ASSERT_TRUE(leaf);
+  const auto& descriptor = leaf->attributeSet().descriptor();
+  ASSERT_NE(descriptor.find("pscale"), openvdb::points::AttributeSet::INVALID_POS);
+  openvdb::points::AttributeHandle<float> pscale(leaf->constAttributeArray("pscale"));
+  const double t = std::tan(kPi / 6);
+  const double a = std::cbrt(10e-9 * 6 / (kPi * t * (3 + t * t)));
+  EXPECT_NEAR(pscale.get(0), a, 0.02 * a);
+}
+
+// Debian's pyopenvdb (10.0) has no Python type for PointDataGrid: it reads the level set and the
+// velocity grid by name, and readAll works on files without --vdb-points, but raises on a file
+// with the `drops` points, as docs/vdb-spec.md says.
+TEST(SimVdb, WhatDebiansPyopenvdbReads) {
+  if (run_shell("/usr/bin/python3 -c 'import pyopenvdb'", "/").status != 0)
+    GTEST_SKIP() << "Debian's python3-openvdb is not installed";
+  TempDir dir("sim-vdb-pyopenvdb");
+  const ShellResult r = run_shell(
+      fmt::format("cat > c.yaml <<'EOF'\n{}EOF\n"
+                  "rivulet sim --config c.yaml --frames 1 --vdb plain.####.vdb --vdb-velocity -q\n"
+                  "rivulet sim --config c.yaml --frames 1 --vdb pts.####.vdb --vdb-velocity "
+                  "--vdb-points -q\n"
+                  "/usr/bin/python3 - <<'PY'\n"
+                  "import pyopenvdb as vdb\n"
+                  "grids, meta = vdb.readAll('plain.0001.vdb')\n"
+                  "print('plain', sorted(g.name for g in grids), meta['rivulet/dropsSide'])\n"
+                  "g = vdb.read('pts.0001.vdb', 'droplets')\n"
+                  "print('droplets', g.gridClass, g.activeVoxelCount() > 1000)\n"
+                  "print('velocity', vdb.read('pts.0001.vdb', 'velocity').valueTypeName)\n"
+                  "print('file metadata', vdb.readMetadata('pts.0001.vdb')['rivulet/frame'])\n"
+                  "try:\n"
+                  "    vdb.readAll('pts.0001.vdb')\n"
+                  "    print('readAll read the points')\n"
+                  "except Exception as e:\n"
+                  "    print('readAll raises', type(e).__name__)\n"
+                  "PY\n",
+                  config("far")),
+      dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("plain ['droplets', 'velocity'] far"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("droplets level set True"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("velocity vec3s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("file metadata 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("readAll raises"), std::string::npos) << r.output;
+}
+
+// A big drop on a small window runs off its bottom edge and falls away (kept for a lifetime of
+// 10 s): from then on the VDB holds nothing below the pane, and no points.
+TEST(SimVdb, OnlyWaterOnTheGlassIsInTheVdb) {
+  TempDir dir("sim-vdb-off-pane");
+  const ShellResult r = run_shell(
+      "cat > c.yaml <<'EOF'\n"
+      "seed: 1\npane: { width_m: 0.05, height_m: 0.05, tilt_deg: 90 }\n"
+      "surface: { advancing_deg: 40, receding_deg: 30, heterogeneity: 0, bead_fraction: 0 }\n"
+      "environment: { humidity: 1.0 }\nretire: { lifetime_s: 10 }\n"
+      "drops: [ { x_m: 0.025, y_m: 0.012, volume_ul: 60 } ]\n"
+      "EOF\n"
+      "rivulet sim --config c.yaml --frames 1-24 --vdb v.####.vdb --vdb-points --points "
+      "p.####.csv -q\n"
+      "rivulet info --json-stdout v.0024.vdb\n",
+      dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  // The drop has left: its centre in the CSV (which lists every simulated drop) is below 0.
+  const std::string csv = read_text(dir.path() / "p.0024.csv");
+  const std::size_t row = csv.find('\n') + 1;
+  ASSERT_LT(row, csv.size()) << csv;
+  const double y_m = std::stod(csv.substr(csv.find(',', csv.find(',', row) + 1) + 1));
+  ASSERT_LT(y_m, -0.01) << csv;
+  const nlohmann::json reports = nlohmann::json::parse(r.output.substr(r.output.find('[')));
+  for (const auto& g : reports[0]["grids"]) {
+    if (g["name"] == "droplets") {
+      EXPECT_EQ(g["activeVoxels"].get<long long>(), 0) << g.dump();
+    } else if (g["name"] == "drops") {
+      EXPECT_EQ(g["points"], 0) << g.dump();
     }
   }
 }

@@ -22,6 +22,49 @@ TEST(Progress, PlainLinesWhenNotATerminal) {
   EXPECT_EQ(out.str(), "frame 1/3 1001\nframe 2/3\nframe 3/3 1003\n");
 }
 
+// The farm-log line: command, frame, position, seconds, output (the form `rivulet farm task`
+// prints too), and a note on a line of its own.
+TEST(Progress, FrameLinesNameTheCommandFrameSecondsAndOutput) {
+  std::ostringstream out;
+  double now = 10;
+  Progress progress("frame", 2, false, out, false, [&] { return now; });
+  progress.set_command("sim");
+  progress.note("preroll 1-1000 (1000 frames)");
+  now = 10.5;
+  progress.frame_done(1001, "out/drops.1001.exr");  // 0.5 s since the start
+  progress.frame_done(1002, "", 1.25);
+  EXPECT_EQ(out.str(),
+            "rivulet sim: preroll 1-1000 (1000 frames)\n"
+            "rivulet sim: frame 1001 (1/2) 0.50 s out/drops.1001.exr\n"
+            "rivulet sim: frame 1002 (2/2) 1.25 s\n");
+}
+
+TEST(Progress, FrameLinesOnATerminalAreBarSteps) {
+  std::ostringstream out;
+  double now = 0;
+  Progress progress("frame", 2, false, out, true, [&] { return now; });
+  progress.set_command("comp");
+  now = 1;
+  progress.frame_done(7, "w.0007.exr");
+  EXPECT_EQ(out.str(),
+            "\rrivulet comp: frame [###############---------------] 1/2  50% ETA 0:01 7\x1b[K");
+  out.str("");
+  progress.note("detail");
+  EXPECT_EQ(out.str(),
+            "\r\x1b[Krivulet comp: detail\n"
+            "\rrivulet comp: frame [###############---------------] 1/2  50% ETA 0:01 7\x1b[K");
+}
+
+TEST(Progress, QuietFrameLinesAndNotesWriteNothing) {
+  std::ostringstream out;
+  Progress progress("frame", 2, true, out, false);
+  progress.set_command("sim");
+  progress.note("preroll 1-10");
+  progress.frame_done(11, "a.exr", 0.1);
+  EXPECT_EQ(out.str(), "");
+  EXPECT_EQ(progress.done(), 1);
+}
+
 TEST(Progress, PlainLinesWithoutATotal) {
   std::ostringstream out;
   Progress progress("plate", 0, false, out, false);

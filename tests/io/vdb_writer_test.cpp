@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 
 #include <openvdb/openvdb.h>
+#include <openvdb/points/PointCount.h>
+#include <openvdb/points/PointDataGrid.h>
 
 #include <cmath>
 #include <cstdio>
@@ -138,6 +140,34 @@ TEST_F(VdbWriterTest, PyopenvdbReadsTheSignedDistanceOnBothFaces) {
     EXPECT_EQ(out.status, 0) << side << ": " << out.text;
     EXPECT_NE(out.text.find("droplets level set"), std::string::npos) << out.text;
   }
+}
+
+// A drop that ran off the pane's bottom edge and is falling away (the simulation keeps it for
+// its lifetime) is no water on the glass: neither the level set nor the points hold it.
+TEST_F(VdbWriterTest, DropsThatLeftThePaneAreNotInTheVdb) {
+  std::vector<sim::Droplet> drops = one_drop();
+  sim::Droplet gone = drops.front();
+  gone.id = 7;
+  gone.x_m = 0.05;
+  gone.y_m = -0.5;
+  gone.off_pane_s = 0.3;
+  drops.push_back(gone);
+  const std::string path = (dir / "d.0001.vdb").string();
+  VdbOptions o;
+  o.points = true;
+  write_vdb(path, drops, grid_, header(sim::DropsSide::Far), o);
+  openvdb::initialize();
+  openvdb::io::File file(path);
+  file.open();
+  const auto grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("droplets"));
+  ASSERT_TRUE(grid);
+  const openvdb::BBoxd box = grid->transform().indexToWorld(grid->evalActiveVoxelBoundingBox());
+  // The drop on the pane is a 10 uL cap (base radius ~2.6 mm) at y = 0.07 m: with the narrow
+  // band, nothing reaches a centimetre below it, let alone 0.5 m below the pane.
+  EXPECT_GT(box.min().y(), 0.06);
+  const auto points = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(file.readGrid("drops"));
+  ASSERT_TRUE(points);
+  EXPECT_EQ(openvdb::points::pointCount(points->tree()), 1u);
 }
 
 TEST_F(VdbWriterTest, MissingFolderIsAnIoErrorNamingThePath) {

@@ -42,10 +42,48 @@ Progress::Progress(std::string label, int total, bool quiet, std::ostream& out, 
       terminal_(terminal),
       clock_s_(clock_s ? std::move(clock_s) : steady_seconds) {
   start_s_ = clock_s_();
+  last_step_s_ = start_s_;
 }
 
 Progress::~Progress() {
   finish();
+}
+
+void Progress::set_command(const std::string& command) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  command_ = command;
+}
+
+std::string Progress::line_start() const {
+  return command_.empty() ? std::string() : "rivulet " + command_ + ": ";
+}
+
+void Progress::note(const std::string& text) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (quiet_ || finished_) return;
+  if (terminal_) out_ << "\r\x1b[K";
+  out_ << line_start() << text << '\n' << std::flush;
+  if (terminal_ && done_ > 0) draw(last_item_, false);
+}
+
+void Progress::frame_done(long long frame, const std::string& output, double seconds) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (finished_) return;
+  const double now = clock_s_();
+  if (seconds < 0) seconds = now - last_step_s_;
+  last_step_s_ = now;
+  if (quiet_ || terminal_) {
+    lock.unlock();
+    step(std::to_string(frame));
+    return;
+  }
+  ++done_;
+  last_item_ = std::to_string(frame);
+  out_ << line_start() << label_ << ' ' << frame << " (" << done_;
+  if (total_ > 0) out_ << '/' << total_;
+  out_ << fmt::format(") {:.2f} s", seconds);
+  if (!output.empty()) out_ << ' ' << output;
+  out_ << '\n' << std::flush;
 }
 
 void Progress::step(const std::string& item) {
@@ -55,7 +93,7 @@ void Progress::step(const std::string& item) {
   last_item_ = item;
   if (quiet_) return;
   if (!terminal_) {
-    out_ << label_ << ' ' << done_;
+    out_ << line_start() << label_ << ' ' << done_;
     if (total_ > 0) out_ << '/' << total_;
     if (!item.empty()) out_ << ' ' << item;
     out_ << '\n' << std::flush;
@@ -82,7 +120,7 @@ void Progress::finish() {
 
 void Progress::draw(const std::string& item, bool final_draw) {
   const double elapsed = clock_s_() - start_s_;
-  std::string line = "\r" + label_ + " ";
+  std::string line = "\r" + line_start() + label_ + " ";
   if (total_ > 0) {
     const double fraction = std::clamp(static_cast<double>(done_) / total_, 0.0, 1.0);
     const int filled = static_cast<int>(fraction * kBarWidth);

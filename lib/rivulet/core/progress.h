@@ -1,6 +1,7 @@
 /// @file progress.h
-/// @brief Progress of long work: a bar with an ETA on a terminal, plain "frame 12/240" lines
-/// when the output is a file or a pipe (farm logs), nothing with -q.
+/// @brief Progress of long work: a bar with an ETA on a terminal, plain lines when the output is a
+/// file or a pipe (farm logs: "rivulet sim: frame 1001 (1/2) 0.42 s out/drops.1001.exr", one a
+/// frame, the form `rivulet farm task` prints too), nothing with -q.
 #pragma once
 
 #include <functional>
@@ -23,8 +24,17 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
 
+  /// Names the command in plain lines: "rivulet CMD: ..." (DESIGN.md "CLI", docs/cli.md).
+  void set_command(const std::string& command);
   /// One step done; `item` (a frame number, a file name) is shown after the count.
   void step(const std::string& item = "");
+  /// Frame `frame` done, its file `output` written (may be empty) in `seconds` (< 0: the time
+  /// since the last step). Plain: "rivulet CMD: frame F (k/n) S.SS s OUTPUT"; a bar step on a
+  /// terminal.
+  void frame_done(long long frame, const std::string& output, double seconds = -1);
+  /// A line of its own ("rivulet sim: preroll 1-1000"), above the bar on a terminal; not when
+  /// quiet.
+  void note(const std::string& text);
   /// Ends the bar's line (a terminal) and stops reporting; called by the destructor too.
   void finish();
   int done() const { return done_; }
@@ -32,7 +42,10 @@ class Progress {
  private:
   void draw(const std::string& item, bool final_draw);
 
+  std::string line_start() const;
+
   std::string label_;
+  std::string command_;
   int total_;
   bool quiet_;
   std::ostream& out_;
@@ -40,6 +53,7 @@ class Progress {
   std::function<double()> clock_s_;
   double start_s_ = 0;
   double last_draw_s_ = -1e300;
+  double last_step_s_ = 0;
   int done_ = 0;
   bool finished_ = false;
   bool undrawn_ = false;  // a step since the last draw

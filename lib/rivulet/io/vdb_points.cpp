@@ -1,5 +1,5 @@
 // Drops as OpenVDB points (openvdb::points: createPointDataGrid, appendAttribute,
-// populateAttribute), the layout Houdini's VDB points read.
+// populateAttribute), the layout Houdini's VDB points read (with `pscale` for Houdini names).
 #include "rivulet/io/vdb_points.h"
 
 #include <openvdb/points/PointAttribute.h>
@@ -12,8 +12,8 @@
 namespace rivulet::io {
 
 openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Droplet>& drops,
-                                                      sim::DropsSide face,
-                                                      double glass_thickness_m) {
+                                                      sim::DropsSide face, double glass_thickness_m,
+                                                      const std::vector<double>* pscale_m) {
   namespace pts = openvdb::points;
   openvdb::initialize();
   const double z_face = face == sim::DropsSide::Near ? 0.0 : -glass_thickness_m;
@@ -21,8 +21,11 @@ openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Dro
   std::vector<openvdb::Vec3f> velocities;
   std::vector<float> volumes;
   std::vector<std::int64_t> ids;
-  for (const sim::Droplet& d : drops) {
+  std::vector<float> pscales;
+  for (std::size_t i = 0; i < drops.size(); ++i) {
+    const sim::Droplet& d = drops[i];
     if (!(d.volume_m3 > 0) || !std::isfinite(d.x_m) || !std::isfinite(d.y_m)) continue;
+    if (pscale_m) pscales.push_back(static_cast<float>(pscale_m->at(i)));
     positions.emplace_back(d.x_m, d.y_m, z_face);
     velocities.emplace_back(static_cast<float>(d.vx_m_s), static_cast<float>(d.vy_m_s), 0.f);
     volumes.push_back(static_cast<float>(d.volume_m3));
@@ -43,6 +46,11 @@ openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Dro
   pts::populateAttribute(tree, index->tree(), "volume", pts::PointAttributeVector<float>(volumes));
   pts::appendAttribute<std::int64_t>(tree, "id");
   pts::populateAttribute(tree, index->tree(), "id", pts::PointAttributeVector<std::int64_t>(ids));
+  if (pscale_m) {
+    pts::appendAttribute<float>(tree, "pscale");
+    pts::populateAttribute(tree, index->tree(), "pscale",
+                           pts::PointAttributeVector<float>(pscales));
+  }
   grid->setName("drops");
   return grid;
 }

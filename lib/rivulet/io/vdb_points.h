@@ -14,9 +14,11 @@
 namespace rivulet::io {
 
 /// Points for the drops with a positive volume and a finite position. The grid's voxel size is
-/// picked by openvdb::points::computeVoxelSize (about 8 points a voxel).
-openvdb::points::PointDataGrid::Ptr build_drop_points(const std::vector<sim::Droplet>& drops,
-                                                      sim::DropsSide face,
-                                                      double glass_thickness_m);
+/// picked by openvdb::points::computeVoxelSize (about 8 points a voxel). With `pscale_m` (one
+/// value per drop, in the order of `drops`), also a float `pscale` attribute (Houdini's point
+/// size: the contact radius in metres).
+openvdb::points::PointDataGrid::Ptr build_drop_points(
+    const std::vector<sim::Droplet>& drops, sim::DropsSide face, double glass_thickness_m,
+    const std::vector<double>* pscale_m = nullptr);
 
 }  // namespace rivulet::io

@@ -9,6 +9,7 @@
 #include "rivulet/core/error.h"
 #include "rivulet/io/vdb_level_set.h"
 #include "rivulet/io/vdb_points.h"
+#include "rivulet/sim/on_pane.h"
 
 namespace rivulet::io {
 
@@ -40,10 +41,15 @@ void write_vdb(const std::string& path, const field::HeightField& field, const A
   try {
     const DropletGrids built = build_droplet_grids(field, lo);
     grids.push_back(built.droplets);
-    if (built.velocity) grids.push_back(built.velocity);
+    if (built.velocity) {
+      if (options.houdini_names) built.velocity->setName("vel");
+      grids.push_back(built.velocity);
+    }
     if (options.points) {
-      grids.push_back(
-          build_drop_points(field.drops(), header.drops_side, header.glass_thickness_m));
+      std::vector<double> pscale_m;
+      for (const field::CapShape& cap : field.caps()) pscale_m.push_back(cap.footprint_m);
+      grids.push_back(build_drop_points(field.drops(), header.drops_side, header.glass_thickness_m,
+                                        options.houdini_names ? &pscale_m : nullptr));
     }
     openvdb::MetaMap file_meta;
     insert_metadata(file_meta, header);
@@ -61,7 +67,9 @@ void write_vdb(const std::string& path, const field::HeightField& field, const A
 
 void write_vdb(const std::string& path, const std::vector<sim::Droplet>& drops,
                const sim::SurfaceGrid& grid, const AovHeader& header, const VdbOptions& options) {
-  const field::HeightField field(drops, &grid);
+  const std::vector<sim::Droplet> on_glass =
+      sim::drops_on_pane(drops, header.pane_width_m, header.pane_height_m);
+  const field::HeightField field(on_glass, &grid);
   write_vdb(path, field, header, options);
 }
 

@@ -21,6 +21,9 @@ struct VdbOptions {
   double half_width_voxels = 3.0;  ///< narrow band each side
   bool velocity = false;           ///< --vdb-velocity: also the `velocity` Vec3SGrid
   bool points = false;             ///< --vdb-points: also the `drops` PointDataGrid
+  /// --vdb-names houdini: the velocity grid named `vel` and `pscale` (the contact radius, m) on
+  /// the points, as Houdini's SOPs expect them (docs/vdb-spec.md).
+  bool houdini_names = false;
 };
 
 /// Writes the frame of `field` to `path` (through core::AtomicFile). The glass face and the pane
@@ -28,7 +31,8 @@ struct VdbOptions {
 void write_vdb(const std::string& path, const field::HeightField& field, const AovHeader& header,
                const VdbOptions& options = {});
 
-/// Same, building the height field from the drops and the surface grid (the AOVs' defaults).
+/// Same, building the height field from the drops on the pane (sim/on_pane.h: a drop that ran
+/// off an edge is no water on the glass) and the surface grid (the AOVs' defaults).
 void write_vdb(const std::string& path, const std::vector<sim::Droplet>& drops,
                const sim::SurfaceGrid& grid, const AovHeader& header,
                const VdbOptions& options = {});

@@ -54,6 +54,7 @@ struct SurfaceParams {
   double max_radius_m = 0.0;      ///< art-direction cap: a RUNNING drop past it splits; 0: none
   double bead_fraction = 0.03;    ///< volume fraction a pearling drop sheds per pearl
   std::string affinity_map;       ///< path (loaded by the caller into SimMaps)
+  std::string run_mask;           ///< path: where drops may run (sim/run_mask.h), into SimMaps
   AffinityGradient gradient = AffinityGradient::None;
   double gradient_from = 40, gradient_to = 255;  ///< code values at the start and end
 };

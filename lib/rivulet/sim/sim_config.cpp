@@ -81,6 +81,8 @@ core::Schema sim_schema() {
       .number("surface.cell_mm", 5, 0.1, 10000, "coarse wetness grid cell size (mm)")
       .vec2("surface.grid", std::nullopt, 1, 4096, "[cols, rows]: overrides cell_mm")
       .optional_string("surface.affinity_map", "affinity map image (first channel, 8-bit code)")
+      .optional_string("surface.run_mask",
+                       "run mask image (first channel: 1 drops run, 0 a barrier that stops them)")
       .string("surface.affinity_gradient", "none", {"none", "diagonal", "vertical", "horizontal"},
               "built-in affinity map when no affinity_map is given")
       .vec2("surface.gradient_codes", std::make_pair(40.0, 255.0), 1, 255,
@@ -161,6 +163,7 @@ void read_surface(const core::ResolvedConfig& c, const core::Config* source, Sur
     s.grid_rows = static_cast<int>(rows);
   }
   if (c.has("surface.affinity_map")) s.affinity_map = c.string("surface.affinity_map");
+  if (c.has("surface.run_mask")) s.run_mask = c.string("surface.run_mask");
   const std::string gradient = c.string("surface.affinity_gradient");
   s.gradient = gradient == "diagonal"     ? AffinityGradient::Diagonal
                : gradient == "vertical"   ? AffinityGradient::Vertical

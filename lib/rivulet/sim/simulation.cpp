@@ -17,6 +17,7 @@
 #include "rivulet/sim/meander.h"
 #include "rivulet/sim/pinning.h"
 #include "rivulet/sim/puddle.h"
+#include "rivulet/sim/run_mask.h"
 #include "rivulet/sim/split.h"
 #include "rivulet/sim/wind.h"
 
@@ -214,9 +215,15 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
       d.vx_m_s = step.velocity_m_s.x;
       d.vy_m_s = step.velocity_m_s.y;
       if (step.stopped) d.moving = false;
-      d.x_m += d.vx_m_s * dt;
-      d.y_m += d.vy_m_s * dt;
-      flags |= kMoved;
+      const double x_to = d.x_m + d.vx_m_s * dt, y_to = d.y_m + d.vy_m_s * dt;
+      if (may_run_to(maps_.run_mask, x_to, y_to, params_.pane.width_m, params_.pane.height_m)) {
+        d.x_m = x_to;
+        d.y_m = y_to;
+        flags |= kMoved;
+      } else {  // a barrier of the run mask: the drop stops at its edge
+        d.vx_m_s = d.vy_m_s = 0;
+        d.moving = false;
+      }
     }
     if (tilt_rad_ > 0.5 * kPi && detaches(m, tilt_rad_, a, p.mean_rad)) flags |= kDetached;
     if (flags & kMoved) {

@@ -26,6 +26,7 @@ struct SimMaps {
   Map2D affinity;   ///< first channel as the 8-bit code value R (value x 255)
   Map2D emit_mask;  ///< first channel 0..1: probability that rain lands there
   Map2D flow;       ///< channels 0, 1 in 0..1: wind (2 v - 1) * wind.flow_scale_m_s
+  Map2D run_mask;   ///< first channel: 1 where drops may run, 0 a barrier (sim/run_mask.h)
 };
 
 /// Everything that evolves: what a checkpoint holds.

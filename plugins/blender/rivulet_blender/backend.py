@@ -70,10 +70,11 @@ class ModuleRun:
 
 
 class ExecutableRun:
-    """A bake through `rivulet sim`: its progress lines ("frame 3/12") report the frames."""
+    """A bake through `rivulet sim`: its progress lines off a terminal
+    ("rivulet sim: frame 1003 (3/12) 0.41 s PATH") report the frames."""
 
     name = "executable"
-    _progress = re.compile(r"^frame (\d+)/(\d+)")
+    _progress = re.compile(r"^rivulet sim: frame (-?\d+) \((\d+)/(\d+)\)")
 
     def __init__(self, executable, job):
         self.job = job
@@ -112,7 +113,7 @@ class ExecutableRun:
                 return None
             m = self._progress.match(line)
             if m:
-                return self.job.frames[0] + int(m.group(1)) - 1
+                return int(m.group(1))
             self.errors.append(line)
 
     def cancel(self):
