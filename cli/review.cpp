@@ -173,7 +173,7 @@ ReviewOutputs plan_review_outputs(const ReviewOptions& o, const io::PlateSequenc
   if (!o.movie.empty()) {
     outputs.ffmpeg = find_in_path("ffmpeg");
     if (outputs.ffmpeg.empty()) {
-      throw UsageError(fmt::format(
+      throw Error(fmt::format(
           "--movie '{}' needs ffmpeg, which is not on PATH (install Debian's ffmpeg package)",
           o.movie));
     }

@@ -41,7 +41,7 @@ bool slurm_installed() {
 
 void check_slurm_reachable() {
   if (!slurm_installed()) {
-    throw UsageError(
+    throw Error(
         "--scheduler slurm: sbatch is not on PATH (install Slurm's clients, Debian's "
         "slurm-client, or use --scheduler local)");
   }
@@ -49,14 +49,14 @@ void check_slurm_reachable() {
   const char* conf = std::getenv("SLURM_CONF");
   const std::string conf_path = conf ? conf : kDefaultSlurmConf;
   if (!std::filesystem::is_regular_file(conf_path)) {
-    throw UsageError(fmt::format(
+    throw Error(fmt::format(
         "--scheduler slurm: no reachable Slurm: {} does not exist ({}); set SLURM_CONF to the "
         "cluster's slurm.conf, or use --scheduler local",
         conf_path, conf ? "SLURM_CONF" : "SLURM_CONF is unset, and this is Slurm's default"));
   }
   const Captured ping = client({"scontrol", "ping"});
   if (ping.status != 0 || ping.out.find(" is UP") == std::string::npos) {
-    throw UsageError(fmt::format(
+    throw Error(fmt::format(
         "--scheduler slurm: no reachable Slurm controller ({}): `scontrol ping` said: {}; set "
         "SLURM_CONF to the cluster's slurm.conf, or use --scheduler local",
         slurm_conf_text(), ping.status == 124 ? "nothing (timed out)" : trimmed(ping.out)));

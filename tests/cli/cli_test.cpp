@@ -128,7 +128,7 @@ TEST(Cli, CommonOptionsWorkAfterTheCommandName) {
                           "o.####.exr";
   const ShellResult loud = run(sim);
   ASSERT_EQ(loud.status, 0) << loud.output;
-  EXPECT_NE(loud.output.find("frame 1/1"), std::string::npos) << loud.output;
+  EXPECT_NE(loud.output.find("rivulet sim: frame 1 (1/1) "), std::string::npos) << loud.output;
   const ShellResult quiet = run(sim + " -q --json s.json");
   ASSERT_EQ(quiet.status, 0) << quiet.output;
   EXPECT_EQ(quiet.output, "");

@@ -205,6 +205,8 @@ TEST(ConfigDocs, DottedKeysInTheDocsExist) {
       const std::string group = (*it)[1];
       if (groups.count(group) == 0) continue;
       const std::string key = group + std::string((*it)[2]);
+      static const std::regex file_name(R"(.*\.(h|cpp|py|md|yaml|exr|vdb)$)");
+      if (std::regex_match(key, file_name)) continue;  // a file (`wind.h`), not a key
       ++checked;
       EXPECT_NE(find_key(key), nullptr) << file.filename() << ": `" << key << "` is no config key";
     }

@@ -31,7 +31,7 @@ bool binary_has_command(const std::string& name) {
 TEST(Demo, RefusesAMalformedResolution) {
   TempDir dir("demo");
   const ShellResult r = run_shell("rivulet demo --out out --resolution 1280by720", dir.path());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // a usage error
   EXPECT_NE(r.output.find("rivulet ERROR: --resolution '1280by720' is not WIDTHxHEIGHT"),
             std::string::npos)
       << r.output;
@@ -41,10 +41,10 @@ TEST(Demo, RefusesAMalformedResolution) {
 TEST(Demo, RefusesZeroFramesAndNegativeRain) {
   TempDir dir("demo");
   ShellResult r = run_shell("rivulet demo --out out --frames 0", dir.path());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // usage errors
   EXPECT_NE(r.output.find("--frames 0 is outside 1 to 10000"), std::string::npos) << r.output;
   r = run_shell("rivulet demo --out out --rain-mm-h -3", dir.path());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--rain-mm-h -3 is outside 0 to 500"), std::string::npos) << r.output;
 }
 

@@ -26,7 +26,7 @@ std::string config(int start_frame) {
   return fmt::format(
       "seed: 3\ntime: {{ fps: 24, substeps: 2, start_frame: {} }}\n"
       "pane: {{ width_m: 0.16, height_m: 0.09 }}\n"
-      "rain: {{ rate_mm_h: 20 }}\n",
+      "rain: {{ rate_mm_h: 20, start: scatter, start_count: 30 }}\n",
       start_frame);
 }
 
@@ -136,7 +136,7 @@ TEST(LogManners, JsonSummaryOnSuccessAndOnFailure) {
   EXPECT_EQ(failed.value("status", ""), "error");
   EXPECT_EQ(failed.value("exit_status", 0), 1);
   EXPECT_THAT(failed.value("error", ""), HasSubstr("absent.yaml"));
-  EXPECT_EQ(failed["arguments"].size(), 7u);
+  EXPECT_EQ(failed["arguments"].size(), 8u);
 
   const ShellResult usage = run_shell("rivulet sim --config c.yaml --json u.json", dir.path());
   EXPECT_EQ(usage.status, 2) << usage.output;

@@ -166,11 +166,11 @@ TEST(SimAov, BadOptionsAreRefusedByName) {
   write_config(dir.path() / "c.yaml", "far", 0.2, 0.1, {{0.05, 0.05, 1.0}});
   const ShellResult lossy = run_shell(
       "rivulet sim --config c.yaml --frames 1 --aov a.exr --compression dwaa", dir.path());
-  EXPECT_EQ(lossy.status, 1);
+  EXPECT_EQ(lossy.status, 2);  // usage errors
   EXPECT_THAT(lossy.output, HasSubstr("--compression dwaa: lossy compression is refused"));
   const ShellResult res = run_shell(
       "rivulet sim --config c.yaml --frames 1 --aov a.exr --resolution 2048by1152", dir.path());
-  EXPECT_EQ(res.status, 1);
+  EXPECT_EQ(res.status, 2);
   EXPECT_THAT(res.output, HasSubstr("--resolution '2048by1152': expected WIDTHxHEIGHT"));
   const ShellResult input =
       run_shell("rivulet sim --config c.yaml --frames 1 --aov c.yaml", dir.path());

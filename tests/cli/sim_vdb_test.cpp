@@ -1,6 +1,7 @@
 // `rivulet sim --vdb` as users run it, read by clients no one here wrote: vdb_print -l and
 // Debian's pyopenvdb (tests/io/vdb_sdf_check.py) on both glass faces; outputs checked before the
 // simulation; `rivulet info` ties the VDB to its config by hash.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -133,7 +134,8 @@ TEST(SimVdb, HoudiniNamesVelAndPscale) {
   file.open();
   std::vector<std::string> names;
   for (auto it = file.beginName(); it != file.endName(); ++it) names.push_back(it.gridName());
-  EXPECT_EQ(names, (std::vector<std::string>{"droplets", "vel", "drops"}));
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"droplets", "drops", "vel"}));
   const auto points = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(file.readGrid("drops"));
   ASSERT_TRUE(points);
   auto leaf = points->tree().cbeginLeaf();
