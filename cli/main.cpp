@@ -32,12 +32,13 @@ int register_command(const std::string& name, CommandSetup setup) {
 
 namespace {
 
-// "status", "version" and "arguments" of every summary, in front of the command's own keys.
+// The command's summary with the keys every summary has: "status", "version", "arguments".
 nlohmann::json with_run_fields(const CommonOptions& common, const nlohmann::json& summary,
                                const std::string& status) {
-  nlohmann::json out = {
-      {"status", status}, {"version", version()}, {"arguments", common.arguments}};
-  for (const auto& [key, value] : summary.items()) out[key] = value;
+  nlohmann::json out = summary.is_object() ? summary : nlohmann::json::object();
+  out["status"] = status;
+  out["version"] = version();
+  out["arguments"] = common.arguments;
   return out;
 }
 
@@ -56,10 +57,14 @@ bool may_write_failure_summary(const std::string& path) {
 
 }  // namespace
 
+namespace {
+nlohmann::json last_summary;  // what this run wrote to --json (a command that fails after it)
+}  // namespace
+
 void write_json_summary(const CommonOptions& common, const nlohmann::json& summary) {
   if (common.json_path.empty()) return;
-  core::write_file_atomically(common.json_path,
-                              with_run_fields(common, summary, "ok").dump(2) + "\n");
+  last_summary = with_run_fields(common, summary, "ok");
+  core::write_file_atomically(common.json_path, last_summary.dump(2) + "\n");
 }
 
 namespace {
@@ -71,8 +76,11 @@ void write_failure_summary(const CommonOptions& common, const std::string& comma
   if (common.json_path.empty()) return;
   try {
     if (!may_write_failure_summary(common.json_path)) return;
-    nlohmann::json summary = {{"error", message}, {"exit_status", exit_status}};
-    if (!command.empty()) summary["command"] = command;
+    // A command that wrote its summary and then failed (`info` on unreadable files) keeps it.
+    nlohmann::json summary = last_summary.is_object() ? last_summary : nlohmann::json::object();
+    summary["error"] = message;
+    summary["exit_status"] = exit_status;
+    if (!command.empty() && !summary.contains("command")) summary["command"] = command;
     core::write_file_atomically(common.json_path,
                                 with_run_fields(common, summary, "error").dump(2) + "\n");
   } catch (const std::exception&) {

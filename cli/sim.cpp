@@ -61,6 +61,37 @@ sim::Map2D load_map_for(const std::string& key, const core::Config& config,
   return with_context(key, [&] { return io::load_map(config.path_from(key, path)); });
 }
 
+// The image maps a config names (docs/config.md "Maps"): key and path ("" when not set).
+std::vector<std::pair<std::string, std::string>> map_paths(const sim::SimParams& params) {
+  return {{"surface.affinity_map", params.surface.affinity_map},
+          {"rain.emit_mask", params.rain.emit_mask},
+          {"surface.run_mask", params.surface.run_mask},
+          {"wind.flow_map", params.wind.flow_map}};
+}
+
+sim::SimMaps load_maps(const core::Config& config, const sim::SimParams& params) {
+  sim::SimMaps maps;
+  maps.affinity = load_map_for("surface.affinity_map", config, params.surface.affinity_map);
+  maps.emit_mask = load_map_for("rain.emit_mask", config, params.rain.emit_mask);
+  maps.run_mask = load_map_for("surface.run_mask", config, params.surface.run_mask);
+  maps.flow = load_map_for("wind.flow_map", config, params.wind.flow_map);
+  return maps;
+}
+
+// Continues from the checkpoint `path`, which must be of a frame before `first_frame`.
+void resume(sim::Simulation& sim, const std::string& path, const std::string& hash,
+            int first_frame) {
+  with_context("--resume " + path, [&] {
+    sim::SimState state = sim::read_checkpoint(path, hash);
+    if (state.frame >= first_frame) {
+      throw FrameError(
+          fmt::format("checkpoint is of frame {}; --frames must start after it, not at {}",
+                      state.frame, first_frame));
+    }
+    sim.restore(std::move(state));
+  });
+}
+
 std::string points_csv(const sim::Simulation& sim) {
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out), "id,x_m,y_m,vx_m_s,vy_m_s,volume_ul,moving\n");
@@ -180,39 +211,17 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   output_context.command_line = common.command_line;
   SimOutputs outputs(o.outputs, std::move(output_context), frames);
 
-  const std::vector<std::pair<const char*, const std::string*>> map_keys = {
-      {"surface.affinity_map", &params.surface.affinity_map},
-      {"rain.emit_mask", &params.rain.emit_mask},
-      {"surface.run_mask", &params.surface.run_mask},
-      {"wind.flow_map", &params.wind.flow_map}};
   core::RunFiles files;
   files.input("--config", o.config).input("--resume", o.resume);
-  for (const auto& [key, path] : map_keys) files.input(key, config.path_from(key, *path));
+  for (const auto& [key, path] : map_paths(params)) files.input(key, config.path_from(key, path));
   if (points) files.output("--points", *points, frames);
   if (checkpoint) files.output("--checkpoint", *checkpoint, frames);
   outputs.add_outputs(files, frames);
   files.output("--json", common.json_path);
   files.check({o.outputs.no_clobber});
 
-  sim::SimMaps maps;
-  maps.affinity = load_map_for("surface.affinity_map", config, params.surface.affinity_map);
-  maps.emit_mask = load_map_for("rain.emit_mask", config, params.rain.emit_mask);
-  maps.run_mask = load_map_for("surface.run_mask", config, params.surface.run_mask);
-  maps.flow = load_map_for("wind.flow_map", config, params.wind.flow_map);
-  sim::Simulation sim(params, std::move(maps));
-
-  if (!o.resume.empty()) {
-    with_context("--resume " + o.resume, [&] {
-      sim::SimState state = sim::read_checkpoint(o.resume, hash);
-      if (state.frame >= frames.front()) {
-        throw FrameError(
-            fmt::format("checkpoint is of frame {}; --frames must start after it, "
-                        "not at {}",
-                        state.frame, frames.front()));
-      }
-      sim.restore(std::move(state));
-    });
-  }
+  sim::Simulation sim(params, load_maps(config, params));
+  if (!o.resume.empty()) resume(sim, o.resume, hash, frames.front());
 
   nlohmann::json summary = {
       {"command", "sim"}, {"config_hash", hash}, {"frames", nlohmann::json::array()}};

@@ -142,6 +142,14 @@ TEST(LogManners, JsonSummaryOnSuccessAndOnFailure) {
   EXPECT_EQ(usage.status, 2) << usage.output;
   EXPECT_EQ(read_json(dir.path() / "u.json").value("exit_status", 0), 2);
 
+  // A command that wrote its summary and then failed keeps it, marked as failed.
+  const ShellResult info = run_shell("rivulet info --json i.json absent.exr", dir.path());
+  EXPECT_EQ(info.status, 1) << info.output;
+  const nlohmann::json info_summary = read_json(dir.path() / "i.json");
+  EXPECT_EQ(info_summary.value("status", ""), "error");
+  EXPECT_EQ(info_summary.value("command", ""), "info");
+  EXPECT_EQ(info_summary.value("failed", 0), 1);
+
   // A failure never writes its summary over a file that is not one (here the config itself).
   const std::string before = read_text(dir.path() / "c.yaml");
   const ShellResult onto =
