@@ -77,6 +77,37 @@ sim::Map2D load_map_for(const std::string& key, const core::Config& config,
   return map;
 }
 
+// The image maps a config names (docs/config.md "Maps"): key and path ("" when not set).
+std::vector<std::pair<std::string, std::string>> map_paths(const sim::SimParams& params) {
+  return {{"surface.affinity_map", params.surface.affinity_map},
+          {"rain.emit_mask", params.rain.emit_mask},
+          {"surface.run_mask", params.surface.run_mask},
+          {"wind.flow_map", params.wind.flow_map}};
+}
+
+sim::SimMaps load_maps(const core::Config& config, const sim::SimParams& params) {
+  sim::SimMaps maps;
+  maps.affinity = load_map_for("surface.affinity_map", config, params.surface.affinity_map);
+  maps.emit_mask = load_map_for("rain.emit_mask", config, params.rain.emit_mask);
+  maps.run_mask = load_map_for("surface.run_mask", config, params.surface.run_mask);
+  maps.flow = load_map_for("wind.flow_map", config, params.wind.flow_map);
+  return maps;
+}
+
+// Continues from the checkpoint `path`, which must be of a frame before `first_frame`.
+void resume(sim::Simulation& sim, const std::string& path, const std::string& hash,
+            int first_frame) {
+  with_context("--resume " + path, [&] {
+    sim::SimState state = sim::read_checkpoint(path, hash);
+    if (state.frame >= first_frame) {
+      throw FrameError(
+          fmt::format("checkpoint is of frame {}; --frames must start after it, not at {}",
+                      state.frame, first_frame));
+    }
+    sim.restore(std::move(state));
+  });
+}
+
 std::string points_csv(const sim::Simulation& sim) {
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out), "id,x_m,y_m,vx_m_s,vy_m_s,volume_ul,moving\n");
@@ -146,6 +177,24 @@ class PhaseTimer {
   std::chrono::steady_clock::time_point last_;
 };
 
+// -v: what a frame holds, e.g. "frame 12: 340 drops (25 moving), 812.4 uL, coverage 0.061".
+std::string frame_detail(const sim::FrameStats& s) {
+  return fmt::format(
+      "frame {}: {} drops ({} moving), {:.1f} uL in drops, {:.1f} uL of film, "
+      "coverage {:.3f}",
+      s.frame, s.drops, s.moving, s.drops_m3 * 1e9, s.film_m3 * 1e9, s.coverage);
+}
+
+// Simulates the frames before `first_output` that the state of that frame needs (from the
+// config's first simulated frame, or the checkpoint's next), saying so: "preroll 1-1000".
+void preroll(sim::Simulation& sim, int first_output, core::Progress& progress) {
+  const std::int64_t from = sim.frame() + 1, to = first_output - 1;
+  if (to < from) return;
+  progress.note(fmt::format("preroll {}-{} ({} frames, {:.1f} s, before frame {})", from, to,
+                            to - from + 1, (to - from + 1) / sim.params().time.fps, first_output));
+  with_context(fmt::format("preroll frame {}-{}", from, to), [&] { sim.advance_to(to); });
+}
+
 void run_sim(const SimOptions& o, const CommonOptions& common) {
   PhaseTimer timer(common.verbosity > 0);
   core::Config config = core::Config::load_file(o.config);
@@ -178,44 +227,29 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
   output_context.command_line = common.command_line;
   SimOutputs outputs(o.outputs, std::move(output_context), frames);
 
-  const std::vector<std::pair<const char*, const std::string*>> map_keys = {
-      {"surface.affinity_map", &params.surface.affinity_map},
-      {"rain.emit_mask", &params.rain.emit_mask},
-      {"wind.flow_map", &params.wind.flow_map}};
   core::RunFiles files;
   files.input("--config", o.config).input("--resume", o.resume);
-  for (const auto& [key, path] : map_keys) files.input(key, config.path_from(key, *path));
+  for (const auto& [key, path] : map_paths(params)) files.input(key, config.path_from(key, path));
   if (points) files.output("--points", *points, frames);
   if (checkpoint) files.output("--checkpoint", *checkpoint, frames);
   outputs.add_outputs(files, frames);
   files.output("--json", common.json_path);
   files.check({o.outputs.no_clobber});
 
-  sim::SimMaps maps;
-  maps.affinity = load_map_for("surface.affinity_map", config, params.surface.affinity_map);
-  maps.emit_mask = load_map_for("rain.emit_mask", config, params.rain.emit_mask);
-  maps.flow = load_map_for("wind.flow_map", config, params.wind.flow_map);
-  sim::Simulation sim(params, std::move(maps));
+  sim::Simulation sim(params, load_maps(config, params));
+  if (!o.resume.empty()) resume(sim, o.resume, hash, frames.front());
 
-  if (!o.resume.empty()) {
-    with_context("--resume " + o.resume, [&] {
-      sim::SimState state = sim::read_checkpoint(o.resume, hash);
-      if (state.frame >= frames.front()) {
-        throw FrameError(
-            fmt::format("checkpoint is of frame {}; --frames must start after it, "
-                        "not at {}",
-                        state.frame, frames.front()));
-      }
-      sim.restore(std::move(state));
-    });
-  }
-
-  nlohmann::json summary = {{"config_hash", hash}, {"frames", nlohmann::json::array()}};
+  nlohmann::json summary = {
+      {"command", "sim"}, {"config_hash", hash}, {"frames", nlohmann::json::array()}};
   if (!common.json_path.empty()) summary["config"] = yaml_to_json(resolved.tree());
   timer("set up");
   core::Progress progress("frame", static_cast<int>(frames.size()), common.quiet);
+  progress.set_command("sim");
+  preroll(sim, frames.front(), progress);
+  timer("preroll");
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const int frame = frames[k];
+    const auto start = std::chrono::steady_clock::now();
     with_context(fmt::format("frame {}", frame), [&] {
       sim.advance_to(frame);
       if (points) core::write_file_atomically(points->expand(frame), points_csv(sim));
@@ -229,8 +263,15 @@ void run_sim(const SimOptions& o, const CommonOptions& common) {
         sim::write_checkpoint(checkpoint->expand(frame), sim.snapshot(), hash);
       }
     });
-    summary["frames"].push_back(frame_json(sim.stats()));
-    progress.step();
+    const sim::FrameStats stats = sim.stats();
+    summary["frames"].push_back(frame_json(stats));
+    if (common.verbosity > 0) progress.note(frame_detail(stats));
+    std::string path = outputs.frame_path(frame);
+    if (path.empty() && points) path = points->expand(frame);
+    if (path.empty() && checkpoint) path = checkpoint->expand(frame);
+    progress.frame_done(
+        frame, path,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress.finish();
   timer("simulated");
