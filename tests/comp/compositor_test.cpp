@@ -91,6 +91,32 @@ TEST(Compositor, RimsAreDarkAndLayersCarryCoverage) {
   EXPECT_GT(r.wet_pixels, 1000);
 }
 
+TEST(Compositor, BeautyStaysOpaqueOverAnOpaquePlate) {
+  // Drops and film by the frame's edges see (and blur in) pixels beyond the plate; water on
+  // glass in front of an opaque plate is still opaque.
+  Frame f;
+  add_cap(f.water, 0.012, 0.1, 0.02, 90, sim::DropsSide::Far);
+  add_cap(f.water, 0.2, 0.01, 0.015, 70, sim::DropsSide::Far);
+  add_cap(f.water, 0.3, 0.1, 0.02, 60, sim::DropsSide::Far);
+  for (int i = 0; i < 400; ++i) f.water.wetness[f.water.index(i, 198)] = 1.0f;
+  f.layers.drops = true;
+  const CompResult r = f.run();
+  long inside = 0;
+  for (int y = 0; y < 200; ++y) {
+    for (int x = 0; x < 400; ++x) {
+      if (r.drops.pixel(x, y)[3] > 0) ++inside;
+      ASSERT_FLOAT_EQ(r.beauty.pixel(x, y)[3], 1.0f) << x << "," << y;
+    }
+  }
+  EXPECT_GT(inside, 2000);
+  // With defocus too.
+  f.geometry = PaneGeometry(400, 200, glass(0.4, 0.2), CameraSpec{35, 36, 2.8, std::nullopt});
+  const CompResult soft = f.run();
+  for (std::size_t i = 3; i < soft.beauty.rgba.size(); i += 4) {
+    ASSERT_FLOAT_EQ(soft.beauty.rgba[i], 1.0f) << i / 4;
+  }
+}
+
 TEST(Compositor, UniformEnvironmentAddsFresnelAtNormalIncidence) {
   // A flat film of water 1 mm thick on the far face under the frame's centre: the camera ray
   // meets it square on, so the environment E comes back with R0 = ((n1 - n2) / (n1 + n2))^2.

@@ -188,6 +188,7 @@ std::array<float, 4> shade_background(const Frame& f, const WaterTexel& w, const
       }
     }
   }
+  bg[3] = std::max(bg[3], base[3]);  // film and fog blur in no transparency from off the plate
   return bg;
 }
 
@@ -221,7 +222,9 @@ std::array<float, 4> shade_drop(const Frame& f, const DropSample& s, const float
     c[k] = finite_or_zero(seen[k] * s.transmittance * tint + s.reflectance * env_rgb[k] +
                           s.highlight * static_cast<float>(look.highlight_intensity));
   }
-  c[3] = finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]);
+  // Water on the glass is as opaque as the plate behind it: an opaque plate stays opaque even
+  // where the drop sees (or filters in) pixels beyond the plate's data window.
+  c[3] = std::max(finite_or_zero(s.transmittance > 0 ? seen[3] : base[3]), base[3]);
   return c;
 }
 
