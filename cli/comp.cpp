@@ -1,5 +1,6 @@
 // `rivulet comp`: composite the sim's drops over a live-action plate (DESIGN.md
 // "Compositing"). Options here; the work is comp::run_comp_job.
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -90,6 +91,9 @@ void run(CompCliOptions& o, const CommonOptions& common) {
   core::Progress progress("frame", static_cast<int>(plan.frames.size()), common.quiet);
   nlohmann::json frames = nlohmann::json::array();
   const auto reports = comp::run_comp_job(job, [&](const comp::CompFrameReport& r) {
+    for (const std::string& w : r.warnings) {
+      if (!common.quiet) std::cerr << "rivulet WARNING: frame " << r.frame << ": " << w << "\n";
+    }
     progress.step(std::to_string(r.frame));
     frames.push_back({{"frame", r.frame},
                       {"output", r.output},
@@ -97,6 +101,7 @@ void run(CompCliOptions& o, const CommonOptions& common) {
                       {"coc_px", r.coc_px},
                       {"trail_frames", r.trail_frames},
                       {"triangles", r.triangles},
+                      {"warnings", r.warnings},
                       {"seconds",
                        {{"plate", r.plate_s},
                         {"water", r.water_s},

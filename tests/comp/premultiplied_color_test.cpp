@@ -58,5 +58,31 @@ TEST(PremultipliedColor, ZeroAlphaKeepsItsRgbAndTheSameSpaceIsBitExact) {
   EXPECT_EQ(same.rgba, before);
 }
 
+TEST(PremultipliedColor, NoNaNOrInfComeOutOfAConversion) {
+  // Linear ACEScg values read as ARRI LogC3 (EI800): its inverse is (10^((x - d) / c) - b) / a,
+  // which overflows a float past x ~ 9.8 (10^38.5), and Inf through the matrix to ACEScg gives
+  // NaN where channels mix. Every value must come out finite, and the replacements counted.
+  io::Plate img = blank_image({0, 0, 3, 0}, {0, 0, 3, 0});
+  const float values[4] = {0.18f, 5.0f, 100.0f, 1000.0f};
+  for (int x = 0; x < 4; ++x) {
+    float* p = img.pixel(x, 0);
+    p[0] = values[x];
+    p[1] = values[x] * 0.5f;
+    p[2] = 0.1f;
+    p[3] = x == 3 ? 0.5f : 1.0f;
+  }
+  const long replaced = convert_premultiplied(img, true, colors(), "ARRI LogC3 (EI800)",
+                                              ColorTarget{"ACEScg", "", ""});
+  EXPECT_GE(replaced, 3);
+  for (float v : img.rgba) EXPECT_TRUE(std::isfinite(v)) << v;
+  // A finite conversion is untouched and counts nothing: 0.18 LogC3 code value is finite.
+  EXPECT_GT(img.pixel(0, 0)[0], 0.0f);
+  EXPECT_LT(img.pixel(0, 0)[0], 0.1f);
+  io::Plate ok = grey(1.0f);
+  EXPECT_EQ(convert_premultiplied(ok, true, colors(), "ACEScg",
+                                  ColorTarget{"ARRI LogC3 (EI800)", "", ""}),
+            0);
+}
+
 }  // namespace
 }  // namespace rivulet::comp

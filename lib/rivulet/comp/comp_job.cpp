@@ -201,12 +201,29 @@ class DropletsPrefetch {
   std::future<openvdb::FloatGrid::Ptr> pending_;
 };
 
+// A warning for `count` NaN/Inf values that converting `what` from `from` to `to` made.
+void warn_nonfinite(std::vector<std::string>& warnings, long count, const std::string& what,
+                    const std::string& from, const std::string& to) {
+  if (count <= 0) return;
+  warnings.push_back(fmt::format(
+      "converting {} from '{}' to '{}' gave {} NaN/Inf values, replaced (NaN by 0, Inf by "
+      "65504); is '{}' the right colour space?",
+      what, from, to, count, from));
+}
+
 // The plate of `frame` in the working space, premultiplied.
-io::Plate read_working_plate(const CompJob& job, const JobSetup& setup, int frame) {
+io::Plate read_working_plate(const CompJob& job, const JobSetup& setup, int frame,
+                             std::vector<std::string>& warnings) {
   io::Plate plate = setup.plates.read(frame);
   const bool premultiplied = plate.has_alpha && plate.premultiplied;
-  convert_premultiplied(plate, premultiplied, setup.colors, job.plate_colorspace,
-                        ColorTarget{setup.working, "", ""});
+  const long replaced = convert_premultiplied(
+      plate, premultiplied, setup.colors, job.plate_colorspace, ColorTarget{setup.working, "", ""});
+  if (plate.nonfinite_replaced > 0) {
+    warnings.push_back(fmt::format("plate '{}': replaced {} NaN/Inf values", plate.path,
+                                   plate.nonfinite_replaced));
+  }
+  warn_nonfinite(warnings, replaced, fmt::format("plate '{}'", plate.path), job.plate_colorspace,
+                 setup.working);
   if (plate.has_alpha && !plate.premultiplied) premultiply(plate);
   return plate;
 }
@@ -327,14 +344,19 @@ class FrameOptics {
 // The comp in the output space, with the plate's metadata (its chromaticities only when the
 // output is in the plate's space), the output colour space and the command line.
 void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& plate,
-                 CompResult& result, const std::string& path) {
+                 CompResult& result, const std::string& path, std::vector<std::string>& warnings) {
   const color::ColorSystem& colors = setup.colors;
   const ColorTarget& target = setup.target;
-  convert_premultiplied(result.beauty, true, colors, setup.working, target);
-  if (job.layers.drops) convert_premultiplied(result.drops, true, colors, setup.working, target);
-  if (job.layers.trails) convert_premultiplied(result.trails, true, colors, setup.working, target);
   const std::string out_space = target.display.empty() ? colors.canonical_name(target.colorspace)
                                                        : target.display + " / " + target.view;
+  long replaced = convert_premultiplied(result.beauty, true, colors, setup.working, target);
+  if (job.layers.drops) {
+    replaced += convert_premultiplied(result.drops, true, colors, setup.working, target);
+  }
+  if (job.layers.trails) {
+    replaced += convert_premultiplied(result.trails, true, colors, setup.working, target);
+  }
+  warn_nonfinite(warnings, replaced, "the comp", setup.working, out_space);
   io::ExrMetadata metadata;
   metadata.carried_from = &plate;
   metadata.carry_chromaticities =
@@ -363,7 +385,7 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
   report.output = setup.out.expand(frame);
   with_context(fmt::format("frame {}", frame), [&] {
     auto clock = std::chrono::steady_clock::now();
-    const io::Plate plate = read_working_plate(job, setup, frame);
+    const io::Plate plate = read_working_plate(job, setup, frame, report.warnings);
     report.plate_s = seconds_since(clock);
     const FrameWater water = read_water(job, plan, setup, frame);
     report.trail_frames = water.frames;
@@ -379,7 +401,7 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     report.wet_pixels = result.wet_pixels;
     report.coc_px = result.coc_px;
     report.shade_s = seconds_since(clock);
-    write_frame(job, setup, plate, result, report.output);
+    write_frame(job, setup, plate, result, report.output, report.warnings);
     report.write_s = seconds_since(clock);
   });
   return report;

@@ -58,6 +58,8 @@ struct CompFrameReport {
   double coc_px = 0;
   std::size_t triangles = 0;
   int trail_frames = 0;
+  /// What the user should hear about this frame (NaN/Inf replaced after a colour conversion).
+  std::vector<std::string> warnings;
   /// Seconds spent reading the plate, reading and blending the AOVs, building the optics (the
   /// mesh for raytrace), shading, and converting and writing the output.
   double plate_s = 0, water_s = 0, optics_s = 0, shade_s = 0, write_s = 0;

@@ -4,6 +4,8 @@
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 
+#include "rivulet/io/plate_reader.h"
+
 namespace rivulet::comp {
 
 namespace {
@@ -26,11 +28,11 @@ void scale_by_alpha(io::Plate& image, bool divide) {
 
 }  // namespace
 
-void convert_premultiplied(io::Plate& image, bool premultiplied, const color::ColorSystem& colors,
+long convert_premultiplied(io::Plate& image, bool premultiplied, const color::ColorSystem& colors,
                            const std::string& from, const ColorTarget& to) {
-  if (image.rgba.empty()) return;
+  if (image.rgba.empty()) return 0;
   const bool display = !to.display.empty();
-  if (!display && colors.canonical_name(from) == colors.canonical_name(to.colorspace)) return;
+  if (!display && colors.canonical_name(from) == colors.canonical_name(to.colorspace)) return 0;
   if (premultiplied) scale_by_alpha(image, true);
   const long w = image.data_window.width(), h = image.data_window.height();
   if (display) {
@@ -38,7 +40,9 @@ void convert_premultiplied(io::Plate& image, bool premultiplied, const color::Co
   } else {
     colors.convert(image.rgba.data(), w, h, 4, from, to.colorspace);
   }
+  const long replaced = io::replace_nonfinite(image.rgba);
   if (premultiplied) scale_by_alpha(image, false);
+  return replaced;
 }
 
 }  // namespace rivulet::comp

@@ -20,8 +20,12 @@ struct ColorTarget {
 };
 
 /// Converts `image` (premultiplied when `premultiplied`) from `from` to `to` in place. A
-/// conversion between identical names is skipped (bit-exact).
-void convert_premultiplied(io::Plate& image, bool premultiplied, const color::ColorSystem& colors,
+/// conversion between identical names is skipped (bit-exact). A transform can make NaN or Inf
+/// of finite values (a linear plate read as log overflows the log curve's inverse): those are
+/// replaced as a plate's are (NaN by 0, ±Inf by ±65504, the largest half) right after the
+/// transform, before premultiplying again, so none reach an output. Returns how many values
+/// were replaced.
+long convert_premultiplied(io::Plate& image, bool premultiplied, const color::ColorSystem& colors,
                            const std::string& from, const ColorTarget& to);
 
 }  // namespace rivulet::comp
