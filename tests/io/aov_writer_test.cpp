@@ -91,9 +91,10 @@ TEST_F(AovWriter, ExrheaderAndOiiotoolListChannelsAndAttributes) {
         "thickness.Y, 32-bit floating", "mask.Y, 16-bit floating", "forward.v, 16-bit floating"})
     EXPECT_THAT(eh, HasSubstr(s));
   const std::string oi = run("oiiotool --info -v " + path);
-  EXPECT_THAT(oi, ::testing::ContainsRegex("6 x +4, 10 channel"));
+  EXPECT_THAT(oi, ::testing::ContainsRegex("6 x +4, 12 channel"));
   // OpenEXR stores channels sorted by name.
   EXPECT_THAT(oi, HasSubstr("channel list: N.X (half), N.Y (half), N.Z (half), affinity.Y (half), "
+                            "backward.u (half), backward.v (half), "
                             "forward.u (half), forward.v (half), mask.Y (half), mass.Y (float), "
                             "thickness.Y (float), wetness.Y (half)"));
   EXPECT_THAT(oi, HasSubstr("rivulet/paneSize: 1.2, 0.8"));

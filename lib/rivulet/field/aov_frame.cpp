@@ -92,11 +92,15 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
               put(AovChannel::Mass, i, options.water_density_kg_m3 * d.volume_m3);
               put(AovChannel::ForwardU, i, d.vx_m_s * to_px_u);
               put(AovChannel::ForwardV, i, d.vy_m_s * to_px_v);
+              put(AovChannel::BackwardU, i, -d.vx_m_s * to_px_u);
+              put(AovChannel::BackwardV, i, -d.vy_m_s * to_px_v);
             } else {
               put(AovChannel::Mask, i, 0);
               put(AovChannel::Mass, i, 0);
               put(AovChannel::ForwardU, i, 0);
               put(AovChannel::ForwardV, i, 0);
+              put(AovChannel::BackwardU, i, 0);
+              put(AovChannel::BackwardV, i, 0);
             }
             const double gx = s.height_dx(), gy = s.height_dy();
             const double inv_n = 1.0 / std::sqrt(gx * gx + gy * gy + 1.0);

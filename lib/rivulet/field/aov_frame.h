@@ -5,7 +5,8 @@
 /// vectors pointing from water to air, (0, 0, +1) on flat near-side water and (0, 0, -1) on the far
 /// side, and the same flat normal where there is no water; mass is the thesis's Dmass map (10.2,
 /// Algorithm 7): the mass of the drop covering the pixel; forward is the motion to the next frame
-/// in pixels, v up (Nuke's convention).
+/// in pixels, v up (Nuke's convention), and backward the motion to the previous frame (the
+/// drop's velocity over one frame, each way).
 #pragma once
 
 #include <array>
@@ -30,12 +31,14 @@ enum class AovChannel {
   Affinity,
   ForwardU,
   ForwardV,
+  BackwardU,
+  BackwardV,
 };
-inline constexpr std::size_t kAovChannelCount = 10;
+inline constexpr std::size_t kAovChannelCount = 12;
 /// Nuke-style channel names ("mask.Y", "N.X", "forward.u", ...), indexed by AovChannel.
 inline constexpr std::array<const char*, kAovChannelCount> kAovChannelNames = {
-    "mask.Y",    "thickness.Y", "N.X",        "N.Y",       "N.Z",
-    "wetness.Y", "mass.Y",      "affinity.Y", "forward.u", "forward.v"};
+    "mask.Y", "thickness.Y", "N.X",       "N.Y",       "N.Z",        "wetness.Y",
+    "mass.Y", "affinity.Y",  "forward.u", "forward.v", "backward.u", "backward.v"};
 
 struct AovFrame {
   int width = 0, height = 0;
