@@ -61,5 +61,28 @@ TEST(Primaries, AdaptingToTheOwnWhiteChangesNothing) {
   EXPECT_NEAR(same.blue[1], kAp0.blue[1], 1e-9);
 }
 
+TEST(Primaries, NativeChromaticitiesHaveTheSpacesOwnWhite) {
+  const auto expect_near = [](const Chromaticities& got, const Chromaticities& want, double tol) {
+    EXPECT_NEAR(got.red[0], want.red[0], tol);
+    EXPECT_NEAR(got.red[1], want.red[1], tol);
+    EXPECT_NEAR(got.green[0], want.green[0], tol);
+    EXPECT_NEAR(got.green[1], want.green[1], tol);
+    EXPECT_NEAR(got.blue[0], want.blue[0], tol);
+    EXPECT_NEAR(got.blue[1], want.blue[1], tol);
+    EXPECT_DOUBLE_EQ(got.white[0], want.white[0]);
+    EXPECT_DOUBLE_EQ(got.white[1], want.white[1]);
+  };
+  const auto ap1 = native_chromaticities(project_colors(), "ACEScg");
+  ASSERT_TRUE(ap1.has_value());
+  expect_near(*ap1, kAp1, 1e-9);
+  const auto rec709 = native_chromaticities(project_colors(), "Linear Rec.709 (sRGB)");
+  ASSERT_TRUE(rec709.has_value());
+  expect_near(*rec709, kRec709, 2e-3);
+  const auto alexa = native_chromaticities(project_colors(), "ARRI LogC3 (EI800)");
+  ASSERT_TRUE(alexa.has_value());
+  expect_near(*alexa, kAlexaWide, 3e-3);
+  EXPECT_FALSE(native_chromaticities(project_colors(), "Raw").has_value());
+}
+
 }  // namespace
 }  // namespace rivulet::color

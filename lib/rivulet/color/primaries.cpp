@@ -17,6 +17,10 @@ using Vec3 = std::array<double, 3>;
 using Mat3 = std::array<Vec3, 3>;  // rows
 
 constexpr std::array<double, 2> kAcesWhite{0.32168, 0.33767};
+constexpr std::array<double, 2> kD65White{0.3127, 0.3290};
+// ACES AP0 and AP1 (SMPTE ST 2065-1, ACES S-2014-004).
+const Chromaticities kAp0{{0.7347, 0.2653}, {0.0, 1.0}, {0.0001, -0.0770}, kAcesWhite};
+const Chromaticities kAp1{{0.713, 0.293}, {0.165, 0.830}, {0.128, 0.044}, kAcesWhite};
 // ACES AP0 RGB to CIE XYZ (SMPTE ST 2065-1).
 constexpr Mat3 kAp0ToXyz{{{0.9525523959, 0.0, 0.0000936786},
                           {0.3439664498, 0.7281660966, -0.0721325464},
@@ -82,6 +86,17 @@ Mat3 bradford(const std::array<double, 2>& from_white, const std::array<double, 
   return mul(inverse(kBradford), mul(scale, kBradford));
 }
 
+// `c` adapted (Bradford) to the white `white`.
+Chromaticities adapted(const Chromaticities& c, const std::array<double, 2>& white) {
+  const Mat3 m = mul(bradford(c.white, white), rgb_to_xyz(c));
+  Chromaticities out;
+  out.red = xy_of({m[0][0], m[1][0], m[2][0]});
+  out.green = xy_of({m[0][1], m[1][1], m[2][1]});
+  out.blue = xy_of({m[0][2], m[1][2], m[2][2]});
+  out.white = white;
+  return out;
+}
+
 double distance(const std::array<double, 2>& a, const std::array<double, 2>& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
@@ -120,14 +135,23 @@ std::optional<Chromaticities> measured_primaries(const ColorSystem& colors,
   }
 }
 
+std::optional<Chromaticities> native_chromaticities(const ColorSystem& colors,
+                                                    const std::string& name) {
+  auto measured = measured_primaries(colors, name);
+  if (!measured) return std::nullopt;
+  constexpr double kSameXy = 0.005;
+  for (const Chromaticities& aces : {kAp0, kAp1}) {
+    if (distance(measured->red, aces.red) < kSameXy &&
+        distance(measured->green, aces.green) < kSameXy &&
+        distance(measured->blue, aces.blue) < kSameXy) {
+      return aces;
+    }
+  }
+  return adapted(*measured, kD65White);
+}
+
 Chromaticities adapted_to_aces_white(const Chromaticities& declared) {
-  const Mat3 m = mul(bradford(declared.white, kAcesWhite), rgb_to_xyz(declared));
-  Chromaticities c;
-  c.red = xy_of({m[0][0], m[1][0], m[2][0]});
-  c.green = xy_of({m[0][1], m[1][1], m[2][1]});
-  c.blue = xy_of({m[0][2], m[1][2], m[2][2]});
-  c.white = kAcesWhite;
-  return c;
+  return adapted(declared, kAcesWhite);
 }
 
 std::optional<std::string> chromaticities_mismatch(const ColorSystem& colors,

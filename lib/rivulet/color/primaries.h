@@ -26,6 +26,13 @@ struct Chromaticities {
 std::optional<Chromaticities> measured_primaries(const ColorSystem& colors,
                                                  const std::string& name);
 
+/// The chromaticities that an image in colour space `name` carries in an EXR `chromaticities`
+/// attribute: measured_primaries() with the ACES white for the ACES spaces (AP0 and AP1
+/// primaries), else adapted (Bradford) to D65, the white of the other scene-referred spaces
+/// (Rec.709 and the camera gamuts). nullopt where measured_primaries() gives none.
+std::optional<Chromaticities> native_chromaticities(const ColorSystem& colors,
+                                                    const std::string& name);
+
 /// `declared` adapted to the ACES white (Bradford), to compare with measured_primaries().
 Chromaticities adapted_to_aces_white(const Chromaticities& declared);
 

@@ -40,6 +40,7 @@ void write_comp_exr(const std::string& path, const CompImages& images, const Exr
   image.display_window = beauty.display_window;
   image.data_window = beauty.data_window;
   image.metadata = metadata;
+  image.compression = options.compression;
   check_layer(path, "beauty", beauty.rgba.size(), pixels * 4);
   image.groups.push_back(rgba_group("", beauty, options.alpha, options.half));
   if (images.drops) {
@@ -50,9 +51,19 @@ void write_comp_exr(const std::string& path, const CompImages& images, const Exr
     check_layer(path, "trails", images.trails->rgba.size(), pixels * 4);
     image.groups.push_back(rgba_group("trails.", *images.trails, true, options.half));
   }
+  std::vector<float> zeros;
   if (images.stmap) {
     check_layer(path, "stmap", images.stmap->size(), pixels * 2);
     image.groups.push_back({{"stmap.R", "stmap.G"}, images.stmap->data(), 2, false});
+    zeros.assign(pixels, 0.0f);
+    image.groups.push_back({{"stmap.B"}, zeros.data(), 1, false});
+  }
+  if (images.motion) {
+    check_layer(path, "motion", images.motion->size(), pixels * 6);
+    image.groups.push_back(
+        {{"forward.u", "forward.v", "forward.A"}, images.motion->data(), 6, false});
+    image.groups.push_back(
+        {{"backward.u", "backward.v", "backward.A"}, images.motion->data() + 3, 6, false});
   }
   write_exr_image(path, image);
 }

@@ -1,8 +1,11 @@
 /// @file comp_exr_writer.h
 /// @brief The channels of one comp frame (DESIGN.md "Compositing" step 8) as an OpenEXR file,
 /// through exr_image_writer.h: R, G, B (and A) plus the requested layers with Nuke's channel
-/// names (`drops.R` ... `drops.A`, `trails.*`, `stmap.R`, `stmap.G`), over the beauty's display
-/// and data windows.
+/// names (`drops.R` ... `drops.A`, `trails.*`, `stmap.R`, `stmap.G`, `forward.u`, `forward.v`,
+/// `backward.u`, `backward.v`), over the beauty's display and data windows. Each two-channel
+/// layer has a third channel, which Blender's compositor needs to read it (it shows a two-channel
+/// pass as missing): `stmap.B` (0) and `forward.A`, `backward.A` (the drops' coverage), in the
+/// orders Blender maps (R G B; u v A).
 #pragma once
 
 #include <string>
@@ -19,11 +22,14 @@ struct CompImages {
   const Plate* drops = nullptr;               ///< the drops-only layer, when wanted
   const Plate* trails = nullptr;              ///< the trails-only layer, when wanted
   const std::vector<float>* stmap = nullptr;  ///< s, t per pixel, when wanted (always float)
+  /// Forward u, v, A and backward u, v, A per pixel, when wanted (always float).
+  const std::vector<float>* motion = nullptr;
 };
 
 struct CompExrOptions {
-  bool alpha = true;  ///< write the beauty's A (the layers always have theirs)
-  bool half = true;   ///< colour channels as half (stmap is always float)
+  bool alpha = true;     ///< write the beauty's A (the layers always have theirs)
+  bool half = true;      ///< colour channels as half (stmap is always float)
+  int compression = -1;  ///< Imf::Compression; -1: ZIP
 };
 
 /// Writes `images` to `path` with `metadata` (the plate's, the output colour space, the command

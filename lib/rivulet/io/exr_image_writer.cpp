@@ -103,7 +103,8 @@ void write_exr_image(const std::string& path, const ExrImage& image) {
     add_metadata(header, image.metadata);
     header.displayWindow() = to_box(image.display_window);
     header.dataWindow() = to_box(image.data_window);
-    header.compression() = Imf::ZIP_COMPRESSION;
+    header.compression() = image.compression < 0 ? Imf::ZIP_COMPRESSION
+                                                 : static_cast<Imf::Compression>(image.compression);
     Imf::FrameBuffer fb;
     std::vector<std::vector<Imath::half>> halves;
     halves.reserve(image.groups.size());  // the slices point into them: no reallocation

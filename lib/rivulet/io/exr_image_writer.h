@@ -1,9 +1,9 @@
 /// @file exr_image_writer.h
 /// @brief Writes a picture (float RGB or RGBA planes and layers of them) as a scanline OpenEXR,
 /// atomically (core/atomic_file.h): the one path for rivulet's image outputs, the comp's frames
-/// (comp_exr_writer.h) and the demo's plate. ZIP compression; each group of channels as half or
-/// float; the display and data windows given; header metadata carried from a plate or named.
-/// AOVs, which are data with their own channel set, have aov_writer.h.
+/// (comp_exr_writer.h) and the demo's plate. ZIP compression unless another is named; each group of
+/// channels as half or float; the display and data windows given; header metadata carried from a
+/// plate or named. AOVs, which are data with their own channel set, have aov_writer.h.
 #pragma once
 
 #include <optional>
@@ -39,6 +39,7 @@ struct ExrImage {
   PixelBox data_window;  ///< every group's buffer covers it
   std::vector<ExrChannelGroup> groups;
   ExrMetadata metadata;  ///< written first: a named attribute replaces a carried one
+  int compression = -1;  ///< Imf::Compression; -1: ZIP
 };
 
 /// Writes `image` to `path` through a temporary file renamed at the end. Throws IoError naming

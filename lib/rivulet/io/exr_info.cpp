@@ -5,7 +5,9 @@
 #include <array>
 #include <cstdint>
 
+#include <OpenEXR/ImfCompression.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "rivulet/core/error.h"
 #include "rivulet/io/exr_core.h"
@@ -228,13 +230,30 @@ json part_json(exr_const_context_t ctxt, int part, const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+constexpr std::array<const char*, 10> kCompressionNames = {"none",  "rle", "zips", "zip",  "piz",
+                                                           "pxr24", "b44", "b44a", "dwaa", "dwab"};
+
+}  // namespace
+
 std::string exr_compression_name(int compression) {
-  static const std::array<const char*, 10> names = {"none",  "rle", "zips", "zip",  "piz",
-                                                    "pxr24", "b44", "b44a", "dwaa", "dwab"};
-  if (compression < 0 || compression >= static_cast<int>(names.size())) {
+  if (compression < 0 || compression >= static_cast<int>(kCompressionNames.size())) {
     return fmt::format("unknown ({})", compression);
   }
-  return names[static_cast<std::size_t>(compression)];
+  return kCompressionNames[static_cast<std::size_t>(compression)];
+}
+
+int parse_exr_compression(const std::string& name, const std::string& option) {
+  for (std::size_t i = 0; i < kCompressionNames.size(); ++i) {
+    if (name == kCompressionNames[i]) return static_cast<int>(i);
+  }
+  throw UsageError(fmt::format("{} '{}' is unknown; expected one of {}", option, name,
+                               fmt::join(kCompressionNames, ", ")));
+}
+
+bool exr_compression_is_lossy(int compression) {
+  return compression >= Imf::PXR24_COMPRESSION && compression <= Imf::DWAB_COMPRESSION;
 }
 
 nlohmann::json exr_file_info(const std::string& path) {

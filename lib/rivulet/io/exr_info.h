@@ -20,5 +20,10 @@ nlohmann::json exr_file_info(const std::string& path);
 
 /// Name of an EXR compression as exrheader prints it in lower case ("zip", "piz", "dwaa").
 std::string exr_compression_name(int compression);
+/// The compression (Imf::Compression) of a name exr_compression_name() gives ("zip", "dwaa",
+/// ...); throws UsageError naming `option`, the name and the valid names.
+int parse_exr_compression(const std::string& name, const std::string& option);
+/// Whether a compression changes pixel values (pxr24, b44, b44a, dwaa, dwab).
+bool exr_compression_is_lossy(int compression);
 
 }  // namespace rivulet::io

@@ -187,6 +187,7 @@ void copy_header_metadata(const Imf::Header& header, Plate& plate) {
                                                c.blue.x, c.blue.y, c.white.x, c.white.y};
   }
   plate.pixel_aspect = header.pixelAspectRatio();
+  plate.exr_compression = static_cast<int>(header.compression());
 }
 
 void read_luminance_chroma(const std::string& path, const std::string& prefix, Plate& plate) {

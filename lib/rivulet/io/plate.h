@@ -69,6 +69,7 @@ struct Plate {
   /// named a channel (exr_plate_reader.h); else empty. Non-finite values are kept.
   std::vector<float> depth;
   long nonfinite_replaced = 0;  ///< NaN/Inf sample values replaced while reading
+  int exr_compression = -1;     ///< an EXR plate's compression (Imf::Compression), else -1
 
   float* pixel(int x, int y) {
     return &rgba[((std::size_t(y - data_window.min_y) * data_window.width()) +
