@@ -64,9 +64,11 @@ comp::LayerSet parse_layers(const std::string& text) {
       layers.trails = true;
     } else if (name == "stmap") {
       layers.stmap = true;
+    } else if (name == "motion") {
+      layers.motion = true;
     } else if (!name.empty()) {
       throw UsageError(
-          fmt::format("--layers: unknown layer '{}' (valid: drops, trails, stmap)", name));
+          fmt::format("--layers: unknown layer '{}' (valid: drops, trails, stmap, motion)", name));
     }
   }
   return layers;
@@ -151,7 +153,13 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--ocio", o->ocio, "OCIO config (default: $OCIO, then the project's)");
   cmd->add_option("--frames", job.frames,
                   "Frames in oiiotool's grammar (1-48, 1-10x2); default: the AOVs' frames");
-  cmd->add_option("--layers", o->layers, "Extra layers: drops,trails,stmap");
+  cmd->add_option("--layers", o->layers,
+                  "Extra layers: drops,trails,stmap,motion (forward and backward, plate pixels)");
+  cmd->add_option("--shutter", job.shutter,
+                  "Motion-blur the drops over this shutter interval in frames, centred on the "
+                  "frame (0.5: 180 degrees; default 0, none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--trails", job.trails.frames,
                   "Frames blended into trails, this one included (1: off)")
       ->capture_default_str()
@@ -173,6 +181,9 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->check(CLI::IsMember({"width", "height", "stretch"}));
   cmd->add_option("--corner-pin", job.corner_pin,
                   "Tracked window: per frame, corners BL BR TR TL in pixels (docs/comp.md)");
+  cmd->add_option("--holdout", job.holdout,
+                  "Matte sequence (matte.####.exr): where its alpha (else its first channel) is "
+                  "1 there are no drops, the comp is the plate");
   cmd->add_option("--env", job.env,
                   "Lat-long image the water reflects (default: uniform dark grey)");
   cmd->add_option("--env-colorspace", job.env_colorspace,
@@ -201,6 +212,9 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--float", o->out_float, "Write float colour channels (default half)");
+  cmd->add_option("--compression", job.compression,
+                  "EXR compression: none rle zips zip piz pxr24 b44 b44a dwaa dwab (default: "
+                  "the plate's; zip for a lossy plate's with data layers)");
   cmd->add_flag("--no-clobber", job.no_clobber, "Refuse to overwrite existing outputs");
   cmd->callback([o, &common] { run(*o, common); });
 }

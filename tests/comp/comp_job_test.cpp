@@ -57,6 +57,7 @@ class CompJobTest : public ::testing::Test {
         d.id = 1;
         d.x_m = 0.1;
         d.y_m = 0.07 - 0.004 * f;
+        d.vy_m_s = -0.004 * 24;  // 4 mm a frame at the AOVs' 24 fps
         d.volume_m3 = 20e-9;
         d.contact_angle_rad = 80.0 * M_PI / 180.0;
         drops.push_back(d);
@@ -64,6 +65,7 @@ class CompJobTest : public ::testing::Test {
         e.id = 2;
         e.x_m = 0.05;
         e.y_m = 0.05;
+        e.vy_m_s = 0;  // at rest
         e.volume_m3 = 8e-9;
         drops.push_back(e);
       }
@@ -81,9 +83,11 @@ class CompJobTest : public ::testing::Test {
   }
 
   // Plate frames with a gradient, a data window inside the display window, and a timecode.
-  void write_plates(const std::string& pattern, int first, int last) {
+  void write_plates(const std::string& pattern, int first, int last,
+                    Imf::Compression compression = Imf::ZIP_COMPRESSION) {
     for (int f = first; f <= last; ++f) {
       Imf::Header header(kW, kH);
+      header.compression() = compression;
       header.dataWindow() = Imath::Box2i({10, 5}, {kW - 21, kH - 11});
       Imf::addTimeCode(header, Imf::TimeCode(10, 0, 0, f));
       const int w = kW - 30, h = kH - 15;
@@ -435,6 +439,207 @@ TEST_F(CompJobTest, CandleGlassKeepsItsPremultipliedEdges) {
   }
   ASSERT_GT(zero_alpha_lit, 100);
   EXPECT_EQ(kept, zero_alpha_lit);
+}
+
+TEST_F(CompJobTest, CompressionIsThePlatesUnlessGiven) {
+  write_plates(path("plate.####.exr"), 1, 1, Imf::PIZ_COMPRESSION);
+  write_aovs(path("a.####.exr"), 1, 1);
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
+  run_comp_job(j);
+  EXPECT_EQ(Imf::InputFile(path("o.0001.exr").c_str()).header().compression(),
+            Imf::PIZ_COMPRESSION);
+  j.compression = "rle";
+  run_comp_job(j);
+  EXPECT_EQ(Imf::InputFile(path("o.0001.exr").c_str()).header().compression(),
+            Imf::RLE_COMPRESSION);
+  j.compression = "dwaa";  // lossy, with the stmap layer (data) in the job
+  EXPECT_THAT(test::error_text<UsageError>([&] { run_comp_job(j); }),
+              ::testing::HasSubstr("--compression dwaa is lossy and would change the data layers"));
+  j.compression = "zip9";
+  EXPECT_THAT(test::error_text<UsageError>([&] { run_comp_job(j); }),
+              ::testing::HasSubstr("--compression 'zip9' is unknown; expected one of none, rle"));
+  // A DWAA plate: the beauty alone keeps it, with data layers the comp falls back to ZIP.
+  write_plates(path("plate.####.exr"), 1, 1, Imf::DWAA_COMPRESSION);
+  j.compression.clear();
+  run_comp_job(j);
+  EXPECT_EQ(Imf::InputFile(path("o.0001.exr").c_str()).header().compression(),
+            Imf::ZIP_COMPRESSION);
+  j.layers = {};
+  run_comp_job(j);
+  EXPECT_EQ(Imf::InputFile(path("o.0001.exr").c_str()).header().compression(),
+            Imf::DWAA_COMPRESSION);
+}
+
+TEST_F(CompJobTest, OutputCarriesTheChromaticitiesOfItsSpace) {
+  // The plate has none; ACEScg is AP1 with the ACES white, linear Rec.709 is BT.709's D65.
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
+  const auto chromaticities = [&](const std::string& space) {
+    j.out_color.colorspace = space;
+    run_comp_job(j);
+    Imf::InputFile in(path("o.0001.exr").c_str());
+    EXPECT_TRUE(Imf::hasChromaticities(in.header())) << space;
+    return Imf::chromaticities(in.header());
+  };
+  const Imf::Chromaticities ap1 = chromaticities("ACEScg");
+  EXPECT_NEAR(ap1.red.x, 0.713, 1e-4);
+  EXPECT_NEAR(ap1.green.y, 0.830, 1e-4);
+  EXPECT_NEAR(ap1.white.x, 0.32168, 1e-5);
+  const Imf::Chromaticities rec709 = chromaticities("Linear Rec.709 (sRGB)");
+  EXPECT_NEAR(rec709.red.x, 0.64, 2e-3);
+  EXPECT_NEAR(rec709.green.y, 0.60, 2e-3);
+  EXPECT_NEAR(rec709.blue.x, 0.15, 2e-3);
+  EXPECT_NEAR(rec709.white.x, 0.3127, 1e-5);
+  EXPECT_NEAR(rec709.white.y, 0.3290, 1e-5);
+}
+
+// A matte over the plate's format: alpha 1 left of column `edge`, 0 right of it.
+void write_matte(const std::string& file, int edge) {
+  Imf::Header header(kW, kH);
+  std::vector<float> a(static_cast<std::size_t>(kW) * kH);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) a[static_cast<std::size_t>(y) * kW + x] = x < edge ? 1.0f : 0.0f;
+  }
+  Imf::FrameBuffer fb;
+  for (const char* c : {"R", "G", "B", "A"}) {
+    header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+    fb.insert(c, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(a.data()), sizeof(float),
+                            sizeof(float) * kW));
+  }
+  Imf::OutputFile out(file.c_str(), header);
+  out.setFrameBuffer(fb);
+  out.writePixels(kH);
+}
+
+TEST_F(CompJobTest, HoldoutGivesThePlateExactlyInsideTheMatte) {
+  // Drop e sits at pixel (80, 80), left of the matte's edge at column 160; drop 1 right of it.
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  write_matte(path("matte.0001.exr"), 160);
+  for (const char* space : {"ACEScg", "ARRI LogC3 (EI800)"}) {
+    CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
+    j.trails = {1, 0.07};
+    j.plate_colorspace = space;
+    j.out_color.colorspace = space;
+    j.out_half = false;
+    run_comp_job(j);
+    const Channels free = read_all(path("o.0001.exr"));
+    j.holdout = path("matte.####.exr");
+    run_comp_job(j);
+    const Channels held = read_all(path("o.0001.exr")), p = read_all(path("plate.0001.exr"));
+    ASSERT_EQ(held.data, p.data);  // no drop outside the plate's window is left to grow it
+    long differs_free = 0, differs_right = 0;
+    for (const char* c : {"R", "G", "B", "A"}) {
+      for (int y = p.data.min.y; y <= p.data.max.y; ++y) {
+        for (int x = p.data.min.x; x <= p.data.max.x; ++x) {
+          const float plate = value_at(p, c, x, y);
+          if (x < 160) {
+            ASSERT_EQ(value_at(held, c, x, y), plate) << space << " " << c << " " << x << "," << y;
+            ASSERT_EQ(value_at(held, "drops.A", x, y), 0.0f);
+            differs_free += value_at(free, c, x, y) != plate;
+          } else {
+            differs_right += value_at(held, c, x, y) != value_at(free, c, x, y);
+          }
+        }
+      }
+    }
+    EXPECT_GT(differs_free, 100) << space;  // there was a drop to hold out
+    EXPECT_EQ(differs_right, 0) << space;   // and the rest is the comp as it was
+  }
+}
+
+TEST_F(CompJobTest, HoldoutOfAnotherFormatIsRefusedByName) {
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  Imf::Header header(kW / 2, kH);
+  header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+  std::vector<float> a(static_cast<std::size_t>(kW / 2) * kH, 1.0f);
+  Imf::FrameBuffer fb;
+  fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(a.data()), sizeof(float),
+                            sizeof(float) * (kW / 2)));
+  {
+    Imf::OutputFile out(path("small.exr").c_str(), header);
+    out.setFrameBuffer(fb);
+    out.writePixels(kH);
+  }
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
+  j.holdout = path("small.exr");
+  EXPECT_THAT(test::error_text<ValueError>([&] { run_comp_job(j); }),
+              ::testing::HasSubstr("small.exr': its display window (0 0) - (159 159) differs "
+                                   "from the plate's (0 0) - (319 159)"));
+}
+
+// Sum and row-weighted sum of channel `name` over columns x0..x1 of the data window.
+std::pair<double, double> column_moments(const Channels& c, const std::string& name, int x0,
+                                         int x1) {
+  double sum = 0, sum_y = 0;
+  for (int y = c.data.min.y; y <= c.data.max.y; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const float v = value_at(c, name, x, y);
+      if (std::isfinite(v)) {
+        sum += v;
+        sum_y += v * (y + 0.5);
+      }
+    }
+  }
+  return {sum, sum_y};
+}
+
+// Rows of column x where channel `name` exceeds `threshold`.
+int rows_above(const Channels& c, const std::string& name, int x, float threshold) {
+  int n = 0;
+  for (int y = c.data.min.y; y <= c.data.max.y; ++y) n += value_at(c, name, x, y) > threshold;
+  return n;
+}
+
+TEST_F(CompJobTest, MotionLayersAgreeWithTheDropsDisplacementInPlatePixels) {
+  // Drop 1 slides 4 mm a frame down a pane 1600 plate pixels a metre wide: 6.4 px a frame.
+  write_plates(path("plate.####.exr"), 1, 2);
+  write_aovs(path("a.####.exr"), 1, 2);
+  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1-2");
+  j.trails = {1, 0.07};
+  j.layers = {true, false, false, true};
+  run_comp_job(j);
+  const Channels f1 = read_all(path("o.0001.exr")), f2 = read_all(path("o.0002.exr"));
+  const auto [a1, ay1] = column_moments(f1, "drops.A", 140, 180);
+  const auto [a2, ay2] = column_moments(f2, "drops.A", 140, 180);
+  const double moved_down_px = ay2 / a2 - ay1 / a1;
+  EXPECT_NEAR(moved_down_px, 6.4, 0.2);
+  const int cy = static_cast<int>(ay1 / a1);
+  EXPECT_NEAR(value_at(f1, "forward.v", 160, cy), -moved_down_px, 0.2);  // v up
+  EXPECT_NEAR(value_at(f1, "backward.v", 160, cy), moved_down_px, 0.2);
+  EXPECT_NEAR(value_at(f1, "forward.u", 160, cy), 0.0, 1e-3);
+  EXPECT_FLOAT_EQ(value_at(f1, "forward.A", 160, cy), 1.0f);
+  // The resting drop (80, 80) and dry glass have none.
+  EXPECT_EQ(value_at(f1, "forward.v", 80, 80), 0.0f);
+  EXPECT_EQ(value_at(f1, "backward.u", 250, 120), 0.0f);
+}
+
+TEST_F(CompJobTest, ShutterStreaksAMovingDropByItsTravelAndKeepsARestingOne) {
+  write_plates(path("plate.####.exr"), 1, 1);
+  write_aovs(path("a.####.exr"), 1, 1);
+  CompJob j = job(path("a.####.exr"), path("sharp.####.exr"), "1");
+  j.trails = {1, 0.07};
+  j.layers = {true, false, false};
+  run_comp_job(j);
+  j.out = path("blur.####.exr");
+  j.shutter = 1.0;  // the drop travels 6.4 px while the shutter is open
+  run_comp_job(j);
+  const Channels sharp = read_all(path("sharp.0001.exr")), blur = read_all(path("blur.0001.exr"));
+  const int grown =
+      rows_above(blur, "drops.A", 160, 0.02f) - rows_above(sharp, "drops.A", 160, 0.02f);
+  EXPECT_NEAR(grown, 6.4, 1.5);
+  const auto [a_sharp, unused1] = column_moments(sharp, "drops.A", 140, 180);
+  const auto [a_blur, unused2] = column_moments(blur, "drops.A", 140, 180);
+  EXPECT_NEAR(a_blur, a_sharp, 0.02 * a_sharp);  // the water is spread, not lost
+  for (int y = 60; y <= 100; ++y) {
+    for (int x = 60; x <= 100; ++x) {
+      for (const char* c : {"drops.R", "drops.A"}) {
+        ASSERT_EQ(value_at(blur, c, x, y), value_at(sharp, c, x, y)) << c << " " << x << "," << y;
+      }
+    }
+  }
 }
 
 }  // namespace

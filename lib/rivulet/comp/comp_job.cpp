@@ -10,9 +10,12 @@
 #include <future>
 #include <memory>
 
+#include <OpenEXR/ImfCompression.h>
 #include <fmt/format.h>
 
 #include "rivulet/color/color_system.h"
+#include "rivulet/color/primaries.h"
+#include "rivulet/comp/holdout.h"
 #include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/comp/optics/pinned_optics.h"
 #include "rivulet/comp/optics/raytrace_optics.h"
@@ -24,6 +27,7 @@
 #include "rivulet/io/aov_reader.h"
 #include "rivulet/io/comp_exr_writer.h"
 #include "rivulet/io/droplets_vdb.h"
+#include "rivulet/io/exr_info.h"
 #include "rivulet/io/plate_camera.h"
 #include "rivulet/io/plate_reader.h"
 #include "rivulet/io/plate_sequence.h"
@@ -110,6 +114,9 @@ void check_comp_outputs(const CompJob& job, const CompPlan& plan) {
     files.input("--vdb", core::FramePattern::parse(job.vdb), plan.frames);
   }
   files.input("--corner-pin", job.corner_pin).input("--env", job.env);
+  if (!job.holdout.empty()) {
+    files.input("--holdout", core::FramePattern::parse(job.holdout), plan.frames);
+  }
   if (job.ocio) files.input("--ocio", *job.ocio);
   files.output("--out", core::FramePattern::parse(job.out), plan.frames);
   files.check({job.no_clobber});
@@ -211,10 +218,28 @@ void warn_nonfinite(std::vector<std::string>& warnings, long count, const std::s
       what, from, to, count, from));
 }
 
-// The plate of `frame` in the working space, premultiplied.
+// The holdout of a frame: its matte, and the plate as read (premultiplied) when the output is
+// in the plate's space, so that the held-out pixels come back exactly.
+struct FrameHoldout {
+  std::optional<HoldoutMatte> matte;
+  std::optional<io::Plate> plate_as_read;
+};
+
+// The plate of `frame` in the working space, premultiplied; with a holdout, its matte.
 io::Plate read_working_plate(const CompJob& job, const JobSetup& setup, int frame,
-                             std::vector<std::string>& warnings) {
+                             std::vector<std::string>& warnings, FrameHoldout& holdout) {
   io::Plate plate = setup.plates.read(frame);
+  if (!job.holdout.empty()) {
+    const auto pattern = core::FramePattern::parse(job.holdout);
+    const io::Plate image =
+        with_context("--holdout", [&] { return io::read_plate(pattern.expand(frame)); });
+    holdout.matte = holdout_matte(image, plate.display_window);
+    if (setup.target.display.empty() && setup.colors.canonical_name(setup.target.colorspace) ==
+                                            setup.colors.canonical_name(job.plate_colorspace)) {
+      holdout.plate_as_read = plate;
+      if (plate.has_alpha && !plate.premultiplied) premultiply(*holdout.plate_as_read);
+    }
+  }
   const bool premultiplied = plate.has_alpha && plate.premultiplied;
   const long replaced = convert_premultiplied(
       plate, premultiplied, setup.colors, job.plate_colorspace, ColorTarget{setup.working, "", ""});
@@ -232,8 +257,28 @@ io::Plate read_working_plate(const CompJob& job, const JobSetup& setup, int fram
 struct FrameWater {
   WaterField field;
   io::AovHeader header;
-  int frames = 0;  // AOV frames blended
+  int frames = 0;                            // AOV frames blended
+  std::shared_ptr<const PaneMotion> motion;  // with --shutter or the motion layers
 };
+
+bool needs_motion(const CompJob& job) {
+  return job.layers.motion || job.shutter > 0;
+}
+
+// The current frame's motion planes (and coverage), taken from its AOVs before they are blended.
+std::shared_ptr<const PaneMotion> take_motion(field::AovFrame& frame, const io::AovHeader& header) {
+  auto m = std::make_shared<PaneMotion>();
+  m->width = frame.width;
+  m->height = frame.height;
+  m->pane_width_m = header.pane_width_m;
+  m->pane_height_m = header.pane_height_m;
+  m->forward_u = std::move(frame.plane(field::AovChannel::ForwardU));
+  m->forward_v = std::move(frame.plane(field::AovChannel::ForwardV));
+  m->backward_u = std::move(frame.plane(field::AovChannel::BackwardU));
+  m->backward_v = std::move(frame.plane(field::AovChannel::BackwardV));
+  m->coverage = frame.plane(field::AovChannel::Mask);
+  return m;
+}
 
 // The AOV header's pane against what the job says of it.
 void check_aov_header(const CompJob& job, const io::AovHeader& header, const std::string& path) {
@@ -259,11 +304,16 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
   for (int h : history) {
     std::vector<field::AovChannel> channels = kShadeChannels;
     if (h == frame) channels.push_back(field::AovChannel::Wetness);
+    if (h == frame && needs_motion(job)) {
+      channels.insert(channels.end(), {field::AovChannel::ForwardU, field::AovChannel::ForwardV,
+                                       field::AovChannel::BackwardU, field::AovChannel::BackwardV});
+    }
     aovs.push_back(io::read_aov_exr(setup.aov.expand(h), channels));
   }
   FrameWater water;
   water.header = aovs.back().header;
   check_aov_header(job, water.header, setup.aov.expand(frame));
+  if (needs_motion(job)) water.motion = take_motion(aovs.back().frame, water.header);
   std::vector<const field::AovFrame*> earlier;
   for (std::size_t i = 0; i + 1 < aovs.size(); ++i) earlier.push_back(&aovs[i].frame);
   water.field = blend_water(std::move(aovs.back().frame), earlier, job.trails,
@@ -341,10 +391,29 @@ class FrameOptics {
   std::unique_ptr<PinnedOptics> pinned_;
 };
 
+// Whether the job writes layers that are data (coordinates, vectors, ids), which a lossy
+// compression would change.
+bool writes_data_layers(const CompJob& job) {
+  return job.layers.stmap || job.layers.motion;
+}
+
+// The output's compression: the job's, else the plate's (when lossless or with no data layers),
+// else ZIP.
+int output_compression(const CompJob& job, const io::Plate& plate) {
+  if (!job.compression.empty()) return io::parse_exr_compression(job.compression, "--compression");
+  if (plate.exr_compression >= 0 &&
+      !(io::exr_compression_is_lossy(plate.exr_compression) && writes_data_layers(job))) {
+    return plate.exr_compression;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
 // The comp in the output space, with the plate's metadata (its chromaticities only when the
-// output is in the plate's space), the output colour space and the command line.
+// output is in the plate's space; else those of the output space, when it has them), the output
+// colour space and the command line.
 void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& plate,
-                 CompResult& result, const std::string& path, std::vector<std::string>& warnings) {
+                 const FrameHoldout& holdout, CompResult& result, const std::string& path,
+                 std::vector<std::string>& warnings) {
   const color::ColorSystem& colors = setup.colors;
   const ColorTarget& target = setup.target;
   const std::string out_space = target.display.empty() ? colors.canonical_name(target.colorspace)
@@ -357,11 +426,20 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
     replaced += convert_premultiplied(result.trails, true, colors, setup.working, target);
   }
   warn_nonfinite(warnings, replaced, "the comp", setup.working, out_space);
+  if (holdout.plate_as_read)
+    restore_held_plate(result.beauty, *holdout.plate_as_read, *holdout.matte);
   io::ExrMetadata metadata;
   metadata.carried_from = &plate;
   metadata.carry_chromaticities =
       target.display.empty() &&
       colors.canonical_name(target.colorspace) == colors.canonical_name(job.plate_colorspace);
+  if (target.display.empty() && !(metadata.carry_chromaticities && plate.chromaticities)) {
+    if (const auto xy = color::native_chromaticities(colors, target.colorspace)) {
+      metadata.chromaticities = io::PlateChromaticities{
+          float(xy->red[0]),  float(xy->red[1]),  float(xy->green[0]), float(xy->green[1]),
+          float(xy->blue[0]), float(xy->blue[1]), float(xy->white[0]), float(xy->white[1])};
+    }
+  }
   metadata.strings = {{"oiio:ColorSpace", out_space},
                       {"rivulet/colorspace", out_space},
                       {"rivulet/commandLine", job.command_line},
@@ -369,10 +447,12 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
   io::CompExrOptions exr;
   exr.alpha = plate.has_alpha;
   exr.half = job.out_half;
+  exr.compression = output_compression(job, plate);
   io::write_comp_exr(
       path,
       {&result.beauty, job.layers.drops ? &result.drops : nullptr,
-       job.layers.trails ? &result.trails : nullptr, job.layers.stmap ? &result.stmap : nullptr},
+       job.layers.trails ? &result.trails : nullptr, job.layers.stmap ? &result.stmap : nullptr,
+       job.layers.motion ? &result.motion : nullptr},
       metadata, exr);
 }
 
@@ -385,7 +465,8 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
   report.output = setup.out.expand(frame);
   with_context(fmt::format("frame {}", frame), [&] {
     auto clock = std::chrono::steady_clock::now();
-    const io::Plate plate = read_working_plate(job, setup, frame, report.warnings);
+    FrameHoldout holdout;
+    const io::Plate plate = read_working_plate(job, setup, frame, report.warnings, holdout);
     report.plate_s = seconds_since(clock);
     const FrameWater water = read_water(job, plan, setup, frame);
     report.trail_frames = water.frames;
@@ -396,12 +477,19 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     report.optics_s = seconds_since(clock);
     LookSettings look = setup.look;
     look.focus_m = optics.geometry().camera().focus_m.value_or(job.plate_distance_m);
+    look.shutter = job.shutter;
+    look.motion = water.motion;
     CompResult result = composite_frame(plate, water.field, optics.geometry(), optics.optics(),
                                         look, job.layers, optics.pin());
+    if (holdout.matte) {
+      std::vector<std::pair<std::vector<float>*, int>> extra;
+      if (job.layers.motion) extra.push_back({&result.motion, PlateMotion::kFloats});
+      apply_holdout(result, plate, *holdout.matte, extra);
+    }
     report.wet_pixels = result.wet_pixels;
     report.coc_px = result.coc_px;
     report.shade_s = seconds_since(clock);
-    write_frame(job, setup, plate, result, report.output, report.warnings);
+    write_frame(job, setup, plate, holdout, result, report.output, report.warnings);
     report.write_s = seconds_since(clock);
   });
   return report;
@@ -422,6 +510,15 @@ CompPlan plan_comp_job(const CompJob& job) {
   }
   if (!job.out_color.display.empty() && job.out_color.view.empty()) {
     throw UsageError("--display needs --view");
+  }
+  if (!job.compression.empty()) {
+    const int c = io::parse_exr_compression(job.compression, "--compression");
+    if (io::exr_compression_is_lossy(c) && writes_data_layers(job)) {
+      throw UsageError(
+          fmt::format("--compression {} is lossy and would change the data layers (stmap, motion); "
+                      "use a lossless one (zip, zips, piz, rle, none) with them",
+                      job.compression));
+    }
   }
   if (!job.env.empty() && !fs::exists(job.env)) {
     throw IoError(fmt::format("--env '{}' does not exist", job.env));
@@ -462,6 +559,15 @@ CompPlan plan_comp_job(const CompJob& job) {
         job.plate, plate.has_token() ? core::describe_frames(plan.plate_frames) : "(a still)",
         job.aov, core::describe_frames(plan.aov_frames), asked, core::describe_frames(plan.frames),
         core::describe_frames(bad_plate), core::describe_frames(bad_aov)));
+  }
+  if (!job.holdout.empty()) {
+    const auto holdout = core::FramePattern::parse(job.holdout);
+    for (int f : plan.frames) {
+      const std::string h = holdout.expand(f);
+      if (!fs::exists(h)) {
+        throw FrameError(fmt::format("holdout frame {} is missing: '{}' does not exist", f, h));
+      }
+    }
   }
   if (!job.corner_pin.empty()) {
     plan.corner_pin = std::make_shared<const CornerPinTrack>(CornerPinTrack::read(job.corner_pin));

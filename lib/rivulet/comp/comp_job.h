@@ -35,6 +35,7 @@ struct CompJob {
   std::optional<double> focal_mm, filmback_mm, fstop, focus_m;
   FitMode fit = FitMode::None;
   std::string corner_pin;  ///< file of four corners per frame (corner_pin.h); empty: none
+  std::string holdout;     ///< matte sequence or still (holdout.h): alpha 1 = no drops there
   std::optional<std::string> drops_side;     ///< must match the AOV header when given
   std::optional<double> glass_thickness_mm;  ///< must match the AOV header when given
   double plate_distance_m = 10.0;
@@ -45,8 +46,14 @@ struct CompJob {
   LookSettings look;
   OpticsSettings optics;
   int max_bounces = 8;
+  /// Motion blur of the drops: the shutter interval in frames, centred on the frame (0.5 is a
+  /// 180-degree shutter; 0: none). Uses the AOVs' forward and backward vectors only.
+  double shutter = 0;
   LayerSet layers;
   bool out_half = true;
+  /// OpenEXR compression of the output ("zip", "piz", "dwaa", ...); empty: the plate's when it
+  /// is an EXR (ZIP when that is lossy and data layers are written), else ZIP.
+  std::string compression;
   bool no_clobber = false;
   std::string command_line;
 };

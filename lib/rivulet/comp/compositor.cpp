@@ -17,6 +17,7 @@
 #include "rivulet/comp/image/defocus.h"
 #include "rivulet/comp/image/fbm_noise.h"
 #include "rivulet/comp/image/mip_pyramid.h"
+#include "rivulet/comp/image/motion_blur.h"
 
 namespace rivulet::comp {
 
@@ -87,7 +88,8 @@ struct Frame {
   io::PixelBox disp, wet, out_win, shade_win;  // shade_win: pixels that take the general path
   Homography to_virtual;
   double coc_px = 0;
-  bool fog = false, defocus = false;
+  bool fog = false;
+  bool late_drops = false;  // drops go to drops_buf, blurred (defocus, shutter), laid over last
   std::unique_ptr<MipPyramid> mip;
   std::array<float, 4> mean{0, 0, 0, 0};
   double fog_blur_px = 0, inv_w = 0, inv_h = 0;
@@ -106,17 +108,22 @@ Frame::Frame(const io::Plate& plate_, const WaterField& water, const PaneGeometr
       disp(plate_.display_window) {
   coc_px = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
   if (coc_px < 1.0) coc_px = 0.0;
-  const double margin = glass_shift_px(geometry) + 2.0 + coc_px;
+  const double streak_px = look.shutter > 0 && look.motion
+                               ? look.shutter * look.motion->max_abs_px() * 2.0 *
+                                     box_width(plate.display_window) /
+                                     std::max(1, look.motion->width)
+                               : 0.0;
+  const double margin = glass_shift_px(geometry) + 2.0 + coc_px + streak_px;
   wet = wet_window(water, geometry, disp, margin, pin);
   to_virtual = pin ? pin->inverse() : Homography();
   fog = look.fog > 0;
   out_win = united(plate.data_window, wet);
   if (fog) out_win = united(out_win, disp);
   shade_win = fog ? disp : wet;
-  defocus = coc_px > 0 && !wet.empty();
+  late_drops = (coc_px > 0 || streak_px > 0) && !wet.empty();
   result.coc_px = coc_px;
   result.beauty = blank_image(disp, out_win);
-  if (layers.drops || defocus) drops_buf = blank_image(disp, out_win);
+  if (layers.drops || late_drops) drops_buf = blank_image(disp, out_win);
   if (layers.trails) result.trails = blank_image(disp, out_win);
   if (layers.stmap)
     result.stmap.assign(static_cast<std::size_t>(box_width(out_win)) * box_height(out_win) * 2,
@@ -234,7 +241,7 @@ std::array<float, 4> shade_drop(const Frame& f, const DropSample& s, const float
 void layer_drop(const Frame& f, int x, int y, float a, float trail, const std::array<float, 4>& c,
                 const std::array<float, 4>& bg) {
   float* out = f.result.beauty.pixel(x, y);
-  if (f.defocus) {
+  if (f.late_drops) {
     float* d = f.drops_buf.pixel(x, y);
     for (int k = 0; k < 3; ++k) d[k] = a * c[k];
     d[3] = a;
@@ -288,7 +295,7 @@ bool shade_pixel(const Frame& f, const BandTrace& trace, int x, int y) {
   const float a = s.water.coverage;
   if (!(a > 0)) {
     std::copy(bg.begin(), bg.end(), out);
-    if (f.defocus) std::fill(f.drops_buf.pixel(x, y), f.drops_buf.pixel(x, y) + 4, 0.0f);
+    if (f.late_drops) std::fill(f.drops_buf.pixel(x, y), f.drops_buf.pixel(x, y) + 4, 0.0f);
     return false;
   }
   const std::array<float, 4> c = shade_drop(f, s, base, footprint_px(trace, x, y, s));
@@ -315,10 +322,14 @@ long shade_band(const Frame& f, int y0, int y1, std::vector<DropSample>& buffer)
   return wet;
 }
 
-// Blurs the drops (and trails) by the circle of confusion and lays them over the beauty.
-void defocus_drops(const Frame& f, double coc_px) {
-  defocus_blur(f.drops_buf, coc_px);
-  if (f.layers.trails) defocus_blur(f.result.trails, coc_px);
+// Blurs the drops along their motion over the shutter and by the circle of confusion (the
+// trails too, which do not move), and lays them over the beauty.
+void lay_blurred_drops(const Frame& f, const PlateMotion* motion) {
+  if (motion) motion_blur(f.drops_buf, *motion, f.look.shutter);
+  if (f.coc_px > 0) {
+    defocus_blur(f.drops_buf, f.coc_px);
+    if (f.layers.trails) defocus_blur(f.result.trails, f.coc_px);
+  }
   tbb::parallel_for(f.out_win.min_y, f.out_win.max_y + 1, [&](int y) {
     for (int x = f.out_win.min_x; x <= f.out_win.max_x; ++x) {
       const float* d = f.drops_buf.pixel(x, y);
@@ -387,7 +398,17 @@ CompResult composite_frame(const io::Plate& plate, const WaterField& water,
     wet_pixels += shade_band(f, y0, y1, band_buffers.local());
   });
   result.wet_pixels = wet_pixels.load();
-  if (f.defocus) defocus_drops(f, f.coc_px);
+  PlateMotion motion;
+  const bool blur = look.shutter > 0 && f.late_drops;
+  if (look.motion && (blur || layers.motion)) {
+    motion = plate_motion(*look.motion, geometry, f.disp, f.out_win, pin);
+  }
+  if (f.late_drops) lay_blurred_drops(f, blur ? &motion : nullptr);
+  if (layers.motion) {
+    motion.vectors.resize(static_cast<std::size_t>(box_width(f.out_win)) * box_height(f.out_win) *
+                          PlateMotion::kFloats);
+    result.motion = std::move(motion.vectors);
+  }
   if (layers.drops) result.drops = std::move(drops_buf);
   return result;
 }

@@ -17,6 +17,7 @@
 #include "rivulet/comp/environment_map.h"
 #include "rivulet/comp/image/homography.h"
 #include "rivulet/comp/image/pixel_boxes.h"
+#include "rivulet/comp/motion_vectors.h"
 #include "rivulet/comp/optics/drop_optics.h"
 #include "rivulet/comp/pane_geometry.h"
 #include "rivulet/comp/water_field.h"
@@ -33,12 +34,15 @@ struct LookSettings {
   double highlight_intensity = 4;                     ///< light seen in specular highlights
   double focus_m = 10;                                ///< focus distance for defocus
   bool defocus = true;                                ///< blur drops by the circle of confusion
+  double shutter = 0;  ///< motion blur of the drops: the shutter interval in frames (0: none)
+  std::shared_ptr<const PaneMotion> motion;  ///< the drops' motion (shutter, motion layers)
 };
 
 struct LayerSet {
   bool drops = false;
   bool trails = false;
   bool stmap = false;
+  bool motion = false;  ///< forward and backward motion in plate pixels (needs look.motion)
 };
 
 struct CompResult {
@@ -46,8 +50,11 @@ struct CompResult {
   io::Plate drops;           ///< when requested: drops only, premultiplied (A = coverage)
   io::Plate trails;          ///< when requested: trails only, premultiplied
   std::vector<float> stmap;  ///< when requested: s, t per pixel of beauty.data_window
-  double coc_px = 0;         ///< defocus applied to the drops
-  long wet_pixels = 0;       ///< pixels with water coverage
+  /// When requested: PlateMotion's six floats (forward u, v, A, backward u, v, A) per pixel of
+  /// beauty.data_window, in plate pixels (v up); 0 where no drop moves.
+  std::vector<float> motion;
+  double coc_px = 0;    ///< defocus applied to the drops
+  long wet_pixels = 0;  ///< pixels with water coverage
 };
 
 /// The pixels (absolute coordinates) the water or film can change, for a plate whose display
