@@ -1,5 +1,6 @@
 // `rivulet comp`: composite the sim's drops over a live-action plate (DESIGN.md
 // "Compositing"). Options here; the work is comp::run_comp_job.
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -64,9 +65,11 @@ comp::LayerSet parse_layers(const std::string& text) {
       layers.trails = true;
     } else if (name == "stmap") {
       layers.stmap = true;
+    } else if (name == "motion") {
+      layers.motion = true;
     } else if (!name.empty()) {
       throw UsageError(
-          fmt::format("--layers: unknown layer '{}' (valid: drops, trails, stmap)", name));
+          fmt::format("--layers: unknown layer '{}' (valid: drops, trails, stmap, motion)", name));
     }
   }
   return layers;
@@ -93,6 +96,9 @@ void run(CompCliOptions& o, const CommonOptions& common) {
   progress.set_command("comp");
   nlohmann::json frames = nlohmann::json::array();
   const auto reports = comp::run_comp_job(job, [&](const comp::CompFrameReport& r) {
+    for (const std::string& w : r.warnings) {
+      if (!common.quiet) std::cerr << "rivulet WARNING: frame " << r.frame << ": " << w << "\n";
+    }
     if (common.verbosity > 0) {
       progress.note(
           fmt::format("frame {}: plate {:.2f} s, water {:.2f} s, optics {:.2f} s, shade "
@@ -108,6 +114,7 @@ void run(CompCliOptions& o, const CommonOptions& common) {
                       {"coc_px", r.coc_px},
                       {"trail_frames", r.trail_frames},
                       {"triangles", r.triangles},
+                      {"warnings", r.warnings},
                       {"seconds",
                        {{"plate", r.plate_s},
                         {"water", r.water_s},
@@ -157,7 +164,13 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--ocio", o->ocio, "OCIO config (default: $OCIO, then the project's)");
   cmd->add_option("--frames", job.frames,
                   "Frames in oiiotool's grammar (1-48, 1-10x2); default: the AOVs' frames");
-  cmd->add_option("--layers", o->layers, "Extra layers: drops,trails,stmap");
+  cmd->add_option("--layers", o->layers,
+                  "Extra layers: drops,trails,stmap,motion (forward and backward, plate pixels)");
+  cmd->add_option("--shutter", job.shutter,
+                  "Motion-blur the drops over this shutter interval in frames, centred on the "
+                  "frame (0.5: 180 degrees; default 0, none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--trails", job.trails.frames,
                   "Frames blended into trails, this one included (1: off)")
       ->capture_default_str()
@@ -179,6 +192,9 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->check(CLI::IsMember({"width", "height", "stretch"}));
   cmd->add_option("--corner-pin", job.corner_pin,
                   "Tracked window: per frame, corners BL BR TR TL in pixels (docs/comp.md)");
+  cmd->add_option("--holdout", job.holdout,
+                  "Matte sequence (matte.####.exr): where its alpha (else its first channel) is "
+                  "1 there are no drops, the comp is the plate");
   cmd->add_option("--env", job.env,
                   "Lat-long image the water reflects (default: uniform dark grey)");
   cmd->add_option("--env-colorspace", job.env_colorspace,
@@ -207,6 +223,9 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--float", o->out_float, "Write float colour channels (default half)");
+  cmd->add_option("--compression", job.compression,
+                  "EXR compression: none rle zips zip piz pxr24 b44 b44a dwaa dwab (default: "
+                  "the plate's; zip for a lossy plate's with data layers)");
   cmd->add_flag("--no-clobber", job.no_clobber, "Refuse to overwrite existing outputs");
   cmd->callback([o, &common] { run(*o, common); });
 }
