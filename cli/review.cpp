@@ -89,39 +89,60 @@ double frame_rate(const ReviewOptions& o, const io::Plate& first) {
   return 24.0;
 }
 
-std::string transfer_tag(const std::string& display) {
-  if (display.find("sRGB") != std::string::npos) return "iec61966-2-1";
-  if (display.find("1886") != std::string::npos || display.find("709") != std::string::npos)
-    return "bt709";
-  return "";
+// The H.273 tags (ffmpeg's names) of a display: its primaries and transfer, from the words of
+// its name (the project's displays and the usual names of others). The P3-D65 display's pure
+// 2.6 gamma is tagged SMPTE ST 428-1, the H.273 transfer that is a 2.6 power law.
+struct MovieTags {
+  std::string primaries, transfer;
+};
+
+MovieTags movie_tags(const std::string& display) {
+  const auto has = [&](const char* word) { return display.find(word) != std::string::npos; };
+  MovieTags tags;
+  if (has("2020") || has("2100")) {
+    tags.primaries = "bt2020";
+  } else if (has("P3")) {
+    tags.primaries = has("DCI") ? "smpte431" : "smpte432";
+  } else if (has("sRGB") || has("709") || has("1886")) {
+    tags.primaries = "bt709";
+  }
+  if (has("PQ") || has("2084")) {
+    tags.transfer = "smpte2084";
+  } else if (has("HLG")) {
+    tags.transfer = "arib-std-b67";
+  } else if (has("2.6") || has("DCI") || has("P3-D65")) {
+    tags.transfer = "smpte428";
+  } else if (has("sRGB") || has("Display P3")) {
+    tags.transfer = "iec61966-2-1";
+  } else if (has("1886") || has("709") || has("2020")) {
+    tags.transfer = "bt709";
+  } else if (has("2.2")) {
+    tags.transfer = "gamma22";
+  }
+  if (tags.primaries.empty() || tags.transfer.empty()) {
+    throw UsageError(fmt::format(
+        "--movie: cannot tag display '{}' with its primaries and transfer (known: sRGB, "
+        "Rec.709/1886, P3-D65 and DCI-P3 (gamma 2.6), Display P3, Rec.2020, Rec.2100 PQ/HLG)",
+        display));
+  }
+  return tags;
 }
 
 void make_movie(const ReviewOptions& o, const std::string& ffmpeg, const TempFolder& frames,
-                double fps, const CommonOptions& common) {
+                double fps, const std::string& display, const CommonOptions& common) {
   core::AtomicFile movie(o.movie);
-  std::vector<std::string> argv = {ffmpeg,
-                                   "-nostdin",
-                                   "-hide_banner",
-                                   "-loglevel",
-                                   "error",
-                                   "-y",
-                                   "-framerate",
-                                   fmt::format("{}", fps),
-                                   "-i",
-                                   frames.pattern(),
-                                   "-c:v",
-                                   "libx264",
-                                   "-pix_fmt",
-                                   "yuv420p",
-                                   "-vf",
-                                   "scale=trunc(iw/2)*2:trunc(ih/2)*2:out_color_matrix=bt709",
-                                   "-colorspace",
-                                   "bt709",
-                                   "-color_primaries",
-                                   "bt709"};
-  if (const std::string trc = transfer_tag(o.display); !trc.empty()) {
-    argv.insert(argv.end(), {"-color_trc", trc});
-  }
+  std::vector<std::string> argv = {
+      ffmpeg,         "-nostdin",
+      "-hide_banner", "-loglevel",
+      "error",        "-y",
+      "-framerate",   fmt::format("{}", fps),
+      "-i",           frames.pattern(),
+      "-c:v",         "libx264",
+      "-pix_fmt",     "yuv420p",
+      "-vf",          "scale=trunc(iw/2)*2:trunc(ih/2)*2:out_color_matrix=bt709",
+      "-colorspace",  "bt709"};
+  const MovieTags tags = movie_tags(display);
+  argv.insert(argv.end(), {"-color_primaries", tags.primaries, "-color_trc", tags.transfer});
   argv.insert(argv.end(), {"-movflags", "+faststart", movie.temp_path()});
   if (common.verbosity > 0) std::cerr << "rivulet: " << shell_quote(argv) << "\n";
   const int status = run_child(ffmpeg, argv);
@@ -234,7 +255,7 @@ io::RgbaImage review_image(const ReviewOptions& o, const io::Plate& plate,
   if (o.burn_in || !o.shot.empty()) {
     const std::string label = o.shot.empty() ? fmt::format("frame {}", plate.frame)
                                              : fmt::format("{}   frame {}", o.shot, plate.frame);
-    io::burn_in(image, {label});
+    io::burn_in(image, {label, fmt::format("{} / {}", c.display, c.view)});
   }
   return image;
 }
@@ -246,6 +267,7 @@ void run_review(const ReviewOptions& o, const CommonOptions& common) {
   const auto colors =
       color::ColorSystem::load(o.ocio.empty() ? std::nullopt : std::optional<std::string>(o.ocio));
   const ReviewColors c = review_colors(o, colors);
+  if (!o.movie.empty()) movie_tags(c.display);  // an untaggable display is refused up front
   io::PlateSequenceOptions seq_options;
   seq_options.read.selection = {o.plate_layer, o.plate_view, ""};
   seq_options.missing = io::parse_missing_frames(o.missing_frames);
@@ -292,7 +314,7 @@ void run_review(const ReviewOptions& o, const CommonOptions& common) {
     sheet_options.description = common.command_line;
     io::write_review_image(o.contact_sheet, sheet.compose(), sheet_options);
   }
-  if (movie_frames) make_movie(o, outputs.ffmpeg, *movie_frames, fps, common);
+  if (movie_frames) make_movie(o, outputs.ffmpeg, *movie_frames, fps, c.display, common);
 
   nlohmann::json summary = {{"command", "review"},
                             {"in", o.in},
@@ -335,7 +357,8 @@ void setup_review(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--missing-frames", options->missing_frames,
                   "A missing input frame is an error, or black, or holds the nearest earlier")
       ->check(CLI::IsMember({"error", "black", "hold"}));
-  cmd->add_flag("--burn-in", options->burn_in, "Burn the frame number into each image");
+  cmd->add_flag("--burn-in", options->burn_in,
+                "Burn the shot, frame number and display / view into each image");
   cmd->add_option("--shot", options->shot, "Shot name to burn in (implies --burn-in)");
   cmd->add_option("--contact-sheet", options->contact_sheet, "Also write a contact sheet image");
   cmd->add_option("--contact-columns", options->contact_columns, "Thumbnails per row")

@@ -152,6 +152,34 @@ TEST(ReviewCommand, MovieNeedsFfmpegAndGetsEveryFrame) {
   EXPECT_THAT(r.output, ::testing::Not(HasSubstr("rivulet-frames")));  // temporaries removed
 }
 
+TEST(ReviewCommand, MovieIsTaggedWithTheChosenDisplaysTransfer) {
+  if (std::system("command -v ffmpeg > /dev/null && command -v ffprobe > /dev/null") != 0) {
+    GTEST_SKIP() << "no ffmpeg/ffprobe";
+  }
+  TempDir dir("review-movie-tags");
+  const std::string make =
+      "for f in 1 2; do oiiotool --pattern constant:color=0.$f,0.2,0.2 32x18 3 -o p.$f.exr; "
+      "done\n";
+  const std::string probe =
+      "ffprobe -v error -show_entries stream=color_transfer,color_primaries -of compact m.mp4\n";
+  // The default display (the config's first, sRGB) was left untagged before; P3-D65 is a 2.6
+  // power law on P3 primaries (H.273: SMPTE ST 428-1 transfer, SMPTE EG 432 primaries).
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "color_transfer=iec61966-2-1|color_primaries=bt709"},
+      {"--display 'Rec.1886 Rec.709 - Display' --view 'ACES 1.0 - SDR Video'",
+       "color_transfer=bt709|color_primaries=bt709"},
+      {"--display 'P3-D65 - Display' --view 'ACES 1.0 - SDR Video'",
+       "color_transfer=smpte428|color_primaries=smpte432"}};
+  for (const auto& [display, tags] : cases) {
+    auto r =
+        run_shell(make + "rivulet review --in-colorspace ACEScg --in p.#.exr --movie m.mp4 -q " +
+                      display + "\n" + probe,
+                  dir.path());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(tags)) << display;
+  }
+}
+
 TEST(ReviewCommand, ChromaticitiesContradictingTheColourSpaceAreWarnedAbout) {
   if (!have_plates()) GTEST_SKIP() << "../shared/plates is absent";
   TempDir dir("review-chroma");

@@ -75,7 +75,7 @@ TEST_F(AovWriter, ChannelsTypesAndAttributesAsOpenExrSeesThem) {
     EXPECT_EQ(it.channel().type, name == "thickness.Y" || name == "mass.Y" ? Imf::FLOAT : Imf::HALF)
         << name;
   }
-  EXPECT_EQ(count, 10);
+  EXPECT_EQ(count, 12);
   // No temporary left beside it.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
@@ -122,9 +122,9 @@ TEST_F(AovWriter, EveryLosslessCompressionRoundTripsExactly) {
     EXPECT_EQ(parse_aov_compression(aov_compression_name(c)), c);
     const std::string out = run("/usr/bin/python3 -c \"import OpenImageIO as o; b = o.ImageBuf('" +
                                 path + "'); print(b.get_pixels(o.FLOAT).sum())\"");
-    // Sum over 10 channels x 24 pixels of (c+1)/2 + i/4 - j, with pixel 0 of thickness replaced.
+    // Sum over 12 channels x 24 pixels of (c+1)/2 + i/4 - j, with pixel 0 of thickness replaced.
     double expect = 0;
-    for (int ch = 0; ch < 10; ++ch)
+    for (int ch = 0; ch < 12; ++ch)
       for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 6; ++i) expect += (ch + 1) * 0.5 + i * 0.25 - j;
     expect += 1.2345678e-4 - 1.0;

@@ -10,7 +10,6 @@
 #include <future>
 #include <memory>
 
-#include <OpenEXR/ImfCompression.h>
 #include <fmt/format.h>
 
 #include "rivulet/color/color_system.h"
@@ -398,14 +397,14 @@ bool writes_data_layers(const CompJob& job) {
 }
 
 // The output's compression: the job's, else the plate's (when lossless or with no data layers),
-// else ZIP.
+// else -1 (the writer's ZIP).
 int output_compression(const CompJob& job, const io::Plate& plate) {
   if (!job.compression.empty()) return io::parse_exr_compression(job.compression, "--compression");
   if (plate.exr_compression >= 0 &&
       !(io::exr_compression_is_lossy(plate.exr_compression) && writes_data_layers(job))) {
     return plate.exr_compression;
   }
-  return Imf::ZIP_COMPRESSION;
+  return -1;
 }
 
 // The comp in the output space, with the plate's metadata (its chromaticities only when the
