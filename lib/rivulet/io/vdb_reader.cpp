@@ -149,6 +149,7 @@ class MemoryArchive : public openvdb::io::Archive {
         throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' has offsets {}, {}, {}", path,
                                   grid_name, gd.getGridPos(), gd.getBlockPos(), gd.getEndPos()));
       }
+      check_grid_metadata(is, gd, size, path);
       // An instance shares another grid's tree: openvdb::io::File connects the two.
       if (grid_name == name && gd.isInstance()) return nullptr;
       if (grid_name == name) {
@@ -167,6 +168,20 @@ class MemoryArchive : public openvdb::io::Archive {
       is.seekg(gd.getEndPos());
     }
     throw no_grid_error(path, name, names);
+  }
+
+ private:
+  // A grid's own metadata, where Archive::readGrid reads it: after the grid's compression flags.
+  void check_grid_metadata(std::istream& is, const openvdb::io::GridDescriptor& gd,
+                           std::int64_t size, const std::string& path) const {
+    const std::streampos after = is.tellg();
+    is.seekg(gd.getGridPos());
+    if (fileVersion() >= openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION) {
+      is.seekg(sizeof(std::uint32_t), std::ios::cur);
+    }
+    check_metadata_lengths(is, size, path);
+    is.clear();
+    is.seekg(after);
   }
 };
 
