@@ -12,8 +12,10 @@ namespace {
 
 // A 64 x 32 image with an opaque white 1-pixel dot at (20, 10) and motion (fu, fv) forward and
 // (bu, bv) backward at it, plate pixels, v up.
+const io::PixelBox kDotFrame{0, 0, 63, 31};
+
 struct Dot {
-  io::Plate image = blank_image({0, 0, 63, 31}, {0, 0, 63, 31});
+  io::Plate image = blank_image(kDotFrame, kDotFrame);
   PlateMotion motion;
   Dot(float fu, float fv, float bu, float bv) {
     float* p = image.pixel(20, 10);
