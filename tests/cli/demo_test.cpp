@@ -47,7 +47,7 @@ TEST(Demo, RefusesZeroFramesAndNegativeRain) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--rain-mm-h -3 is outside 0 to 500"), std::string::npos) << r.output;
   r = run_shell("rivulet demo --out out --seed 9007199254740993", dir.path());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--seed 9007199254740993 is outside 0 to 2^53-1 (9007199254740991)"),
             std::string::npos)
       << r.output;

@@ -97,7 +97,7 @@ TEST(SimVdb, AVoxelSizeOutsideTheRangeIsRefusedByName) {
                     "rivulet sim --config c.yaml --frames 1 --vdb v.####.vdb --voxel-mm {}\n",
                     config("far"), voxel),
         dir.path());
-    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_EQ(r.status, 2) << r.output;  // a usage error
     EXPECT_NE(r.output.find(
                   fmt::format("--voxel-mm {}: expected a voxel size from 0.02 to 100 mm", voxel)),
               std::string::npos)
