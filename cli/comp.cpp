@@ -67,9 +67,11 @@ comp::LayerSet parse_layers(const std::string& text) {
       layers.stmap = true;
     } else if (name == "motion") {
       layers.motion = true;
+    } else if (name == "cryptomatte") {
+      layers.cryptomatte = true;
     } else if (!name.empty()) {
-      throw UsageError(
-          fmt::format("--layers: unknown layer '{}' (valid: drops, trails, stmap, motion)", name));
+      throw UsageError(fmt::format(
+          "--layers: unknown layer '{}' (valid: drops, trails, stmap, motion, cryptomatte)", name));
     }
   }
   return layers;
@@ -165,7 +167,8 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--frames", job.frames,
                   "Frames in oiiotool's grammar (1-48, 1-10x2); default: the AOVs' frames");
   cmd->add_option("--layers", o->layers,
-                  "Extra layers: drops,trails,stmap,motion (forward and backward, plate pixels)");
+                  "Extra layers: drops,trails,stmap,motion (forward and backward, plate pixels),"
+                  "cryptomatte (per-drop ids, CryptoDrops)");
   cmd->add_option("--shutter", job.shutter,
                   "Motion-blur the drops over this shutter interval in frames, centred on the "
                   "frame (0.5: 180 degrees; default 0, none)")

@@ -72,10 +72,11 @@ TEST_F(AovWriter, ChannelsTypesAndAttributesAsOpenExrSeesThem) {
   int count = 0;
   for (auto it = h.channels().begin(); it != h.channels().end(); ++it, ++count) {
     const std::string name = it.name();
-    EXPECT_EQ(it.channel().type, name == "thickness.Y" || name == "mass.Y" ? Imf::FLOAT : Imf::HALF)
+    EXPECT_EQ(it.channel().type,
+              name == "thickness.Y" || name == "mass.Y" || name == "id.Y" ? Imf::FLOAT : Imf::HALF)
         << name;
   }
-  EXPECT_EQ(count, 12);
+  EXPECT_EQ(count, 13);
   // No temporary left beside it.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }

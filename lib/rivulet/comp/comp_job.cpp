@@ -14,6 +14,7 @@
 
 #include "rivulet/color/color_system.h"
 #include "rivulet/color/primaries.h"
+#include "rivulet/comp/cryptomatte.h"
 #include "rivulet/comp/holdout.h"
 #include "rivulet/comp/optics/droplet_mesh.h"
 #include "rivulet/comp/optics/pinned_optics.h"
@@ -272,6 +273,7 @@ struct FrameWater {
   io::AovHeader header;
   int frames = 0;                            // AOV frames blended
   std::shared_ptr<const PaneMotion> motion;  // with --shutter or the motion layers
+  std::shared_ptr<const PaneIds> ids;        // with the Cryptomatte layer
 };
 
 bool needs_motion(const CompJob& job) {
@@ -291,6 +293,18 @@ std::shared_ptr<const PaneMotion> take_motion(field::AovFrame& frame, const io::
   m->backward_v = std::move(frame.plane(field::AovChannel::BackwardV));
   m->coverage = frame.plane(field::AovChannel::Mask);
   return m;
+}
+
+// The current frame's drop ids and coverage, taken from its AOVs before they are blended.
+std::shared_ptr<const PaneIds> take_ids(field::AovFrame& frame, const io::AovHeader& header) {
+  auto ids = std::make_shared<PaneIds>();
+  ids->width = frame.width;
+  ids->height = frame.height;
+  ids->pane_width_m = header.pane_width_m;
+  ids->pane_height_m = header.pane_height_m;
+  ids->ids = std::move(frame.plane(field::AovChannel::DropId));
+  ids->coverage = frame.plane(field::AovChannel::Mask);
+  return ids;
 }
 
 // The AOV header's pane against what the job says of it.
@@ -322,6 +336,7 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
       channels.insert(channels.end(), {field::AovChannel::ForwardU, field::AovChannel::ForwardV,
                                        field::AovChannel::BackwardU, field::AovChannel::BackwardV});
     }
+    if (h == frame && job.layers.cryptomatte) channels.push_back(field::AovChannel::DropId);
     aovs.push_back(io::read_aov_exr(setup.aov.expand(h), channels));
     consistency.check_aov(aovs.back().header, setup.aov.expand(h));
   }
@@ -329,6 +344,7 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
   water.header = aovs.back().header;
   check_aov_header(job, water.header, setup.aov.expand(frame));
   if (needs_motion(job)) water.motion = take_motion(aovs.back().frame, water.header);
+  if (job.layers.cryptomatte) water.ids = take_ids(aovs.back().frame, water.header);
   std::vector<const field::AovFrame*> earlier;
   for (std::size_t i = 0; i + 1 < aovs.size(); ++i) earlier.push_back(&aovs[i].frame);
   water.field = blend_water(std::move(aovs.back().frame), earlier, job.trails,
@@ -409,7 +425,7 @@ class FrameOptics {
 // Whether the job writes layers that are data (coordinates, vectors, ids), which a lossy
 // compression would change.
 bool writes_data_layers(const CompJob& job) {
-  return job.layers.stmap || job.layers.motion;
+  return job.layers.stmap || job.layers.motion || job.layers.cryptomatte;
 }
 
 // The output's compression: the job's, else the plate's (when lossless or with no data layers),
@@ -427,8 +443,8 @@ int output_compression(const CompJob& job, const io::Plate& plate) {
 // output is in the plate's space; else those of the output space, when it has them), the output
 // colour space and the command line.
 void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& plate,
-                 const FrameHoldout& holdout, CompResult& result, const std::string& path,
-                 std::vector<std::string>& warnings) {
+                 const FrameHoldout& holdout, CompResult& result, const PlateCryptomatte* crypto,
+                 const std::string& path, std::vector<std::string>& warnings) {
   const color::ColorSystem& colors = setup.colors;
   const ColorTarget& target = setup.target;
   const std::string out_space = target.display.empty() ? colors.canonical_name(target.colorspace)
@@ -459,6 +475,9 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
                       {"rivulet/colorspace", out_space},
                       {"rivulet/commandLine", job.command_line},
                       {"rivulet/version", version()}};
+  if (crypto) {
+    for (auto& kv : cryptomatte_metadata(crypto->drop_ids)) metadata.strings.push_back(kv);
+  }
   io::CompExrOptions exr;
   exr.alpha = plate.has_alpha;
   exr.half = job.out_half;
@@ -467,7 +486,8 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
       path,
       {&result.beauty, job.layers.drops ? &result.drops : nullptr,
        job.layers.trails ? &result.trails : nullptr, job.layers.stmap ? &result.stmap : nullptr,
-       job.layers.motion ? &result.motion : nullptr},
+       job.layers.motion ? &result.motion : nullptr, crypto ? &crypto->pairs : nullptr,
+       PlateCryptomatte::kFloats, kCryptoLayer},
       metadata, exr);
 }
 
@@ -509,10 +529,17 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
       if (job.layers.motion) extra.push_back({&result.motion, PlateMotion::kFloats});
       apply_holdout(result, plate, *holdout.matte, extra);
     }
+    std::optional<PlateCryptomatte> crypto;
+    if (water.ids) {
+      crypto = plate_cryptomatte(*water.ids, optics.geometry(), plate.display_window,
+                                 result.beauty.data_window, optics.pin());
+      if (holdout.matte) hold_out_cryptomatte(*crypto, *holdout.matte);
+    }
     report.wet_pixels = result.wet_pixels;
     report.coc_px = result.coc_px;
     report.shade_s = seconds_since(clock);
-    write_frame(job, setup, plate, holdout, result, report.output, report.warnings);
+    write_frame(job, setup, plate, holdout, result, crypto ? &*crypto : nullptr, report.output,
+                report.warnings);
     report.write_s = seconds_since(clock);
   });
   return report;
@@ -548,7 +575,8 @@ CompPlan plan_comp_job(const CompJob& job) {
     const int c = io::parse_exr_compression(job.compression, "--compression");
     if (io::exr_compression_is_lossy(c) && writes_data_layers(job)) {
       throw UsageError(
-          fmt::format("--compression {} is lossy and would change the data layers (stmap, motion); "
+          fmt::format("--compression {} is lossy and would change the data layers (stmap, motion, "
+                      "cryptomatte); "
                       "use a lossless one (zip, zips, piz, rle, none) with them",
                       job.compression));
     }

@@ -42,7 +42,8 @@ struct LayerSet {
   bool drops = false;
   bool trails = false;
   bool stmap = false;
-  bool motion = false;  ///< forward and backward motion in plate pixels (needs look.motion)
+  bool motion = false;       ///< forward and backward motion in plate pixels (needs look.motion)
+  bool cryptomatte = false;  ///< per-drop ids (cryptomatte.h), made by the comp job
 };
 
 struct CompResult {

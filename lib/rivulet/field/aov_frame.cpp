@@ -90,6 +90,7 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
               put(AovChannel::Mask, i, smoothstep01(inside));
               const sim::Droplet& d = drops[static_cast<std::size_t>(s.drop)];
               put(AovChannel::Mass, i, options.water_density_kg_m3 * d.volume_m3);
+              put(AovChannel::DropId, i, static_cast<double>(d.id));
               put(AovChannel::ForwardU, i, d.vx_m_s * to_px_u);
               put(AovChannel::ForwardV, i, d.vy_m_s * to_px_v);
               put(AovChannel::BackwardU, i, -d.vx_m_s * to_px_u);
@@ -97,6 +98,7 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
             } else {
               put(AovChannel::Mask, i, 0);
               put(AovChannel::Mass, i, 0);
+              put(AovChannel::DropId, i, 0);
               put(AovChannel::ForwardU, i, 0);
               put(AovChannel::ForwardV, i, 0);
               put(AovChannel::BackwardU, i, 0);

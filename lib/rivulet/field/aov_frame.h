@@ -6,7 +6,8 @@
 /// side, and the same flat normal where there is no water; mass is the thesis's Dmass map (10.2,
 /// Algorithm 7): the mass of the drop covering the pixel; forward is the motion to the next frame
 /// in pixels, v up (Nuke's convention), and backward the motion to the previous frame (the
-/// drop's velocity over one frame, each way).
+/// drop's velocity over one frame, each way); id is the stable id of that same drop (0: none), as a
+/// float (exact below 2^24), for the comp's Cryptomatte layer.
 #pragma once
 
 #include <array>
@@ -33,12 +34,13 @@ enum class AovChannel {
   ForwardV,
   BackwardU,
   BackwardV,
+  DropId,
 };
-inline constexpr std::size_t kAovChannelCount = 12;
+inline constexpr std::size_t kAovChannelCount = 13;
 /// Nuke-style channel names ("mask.Y", "N.X", "forward.u", ...), indexed by AovChannel.
 inline constexpr std::array<const char*, kAovChannelCount> kAovChannelNames = {
-    "mask.Y", "thickness.Y", "N.X",       "N.Y",       "N.Z",        "wetness.Y",
-    "mass.Y", "affinity.Y",  "forward.u", "forward.v", "backward.u", "backward.v"};
+    "mask.Y",     "thickness.Y", "N.X",       "N.Y",        "N.Z",        "wetness.Y", "mass.Y",
+    "affinity.Y", "forward.u",   "forward.v", "backward.u", "backward.v", "id.Y"};
 
 struct AovFrame {
   int width = 0, height = 0;

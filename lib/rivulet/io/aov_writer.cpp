@@ -59,7 +59,8 @@ const char* aov_compression_name(AovCompression c) {
 }
 
 bool aov_channel_is_float(field::AovChannel c) {
-  return c == field::AovChannel::Thickness || c == field::AovChannel::Mass;
+  return c == field::AovChannel::Thickness || c == field::AovChannel::Mass ||
+         c == field::AovChannel::DropId;
 }
 
 namespace {

@@ -65,6 +65,20 @@ void write_comp_exr(const std::string& path, const CompImages& images, const Exr
     image.groups.push_back(
         {{"backward.u", "backward.v", "backward.A"}, images.motion->data() + 3, 6, false});
   }
+  if (images.cryptomatte) {
+    const int floats = images.cryptomatte_floats;
+    if (floats <= 0 || floats % 4 != 0)
+      throw IoError(fmt::format("cannot write '{}': {} Cryptomatte values a pixel", path, floats));
+    check_layer(path, "Cryptomatte", images.cryptomatte->size(),
+                pixels * static_cast<std::size_t>(floats));
+    for (int g = 0; g < floats / 4; ++g) {
+      const std::string layer = fmt::format("{}{:02d}.", images.cryptomatte_layer, g);
+      image.groups.push_back({{layer + "R", layer + "G", layer + "B", layer + "A"},
+                              images.cryptomatte->data() + g * 4,
+                              floats,
+                              false});
+    }
+  }
   write_exr_image(path, image);
 }
 

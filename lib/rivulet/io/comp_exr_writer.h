@@ -5,7 +5,7 @@
 /// `backward.u`, `backward.v`), over the beauty's display and data windows. Each two-channel
 /// layer has a third channel, which Blender's compositor needs to read it (it shows a two-channel
 /// pass as missing): `stmap.B` (0) and `forward.A`, `backward.A` (the drops' coverage), in the
-/// orders Blender maps (R G B; u v A).
+/// orders Blender maps (R G B; u v A). A Cryptomatte layer follows its specification's names.
 #pragma once
 
 #include <string>
@@ -24,6 +24,11 @@ struct CompImages {
   const std::vector<float>* stmap = nullptr;  ///< s, t per pixel, when wanted (always float)
   /// Forward u, v, A and backward u, v, A per pixel, when wanted (always float).
   const std::vector<float>* motion = nullptr;
+  /// Cryptomatte (id, coverage) pairs, `cryptomatte_floats` a pixel (a multiple of 4), when
+  /// wanted: written as `<cryptomatte_layer>00.R/G/B/A`, `...01.R/G/B/A`, ... (always float).
+  const std::vector<float>* cryptomatte = nullptr;
+  int cryptomatte_floats = 0;
+  std::string cryptomatte_layer;
 };
 
 struct CompExrOptions {
