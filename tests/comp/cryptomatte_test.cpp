@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -99,10 +100,10 @@ TEST(Cryptomatte, PixelsRankTheirDropsByCoverage) {
   EXPECT_EQ(at(7, 1)[1], 0.0f);  // no drop
   EXPECT_EQ(at(7, 1)[0], 0.0f);
 
-  // 5 x 2 plate: pixel 1 covers pane x 0.08-0.16; of its 3 x 3 samples (x = 0.093, 0.12, 0.147)
-  // one column falls in texel 0 (drop 7, coverage 1) and two in texel 1 (drop 9, 0.75): drop 9
-  // ranks first with 6/9 * 0.75 = 0.5, drop 7 second with 3/9.
-  const PaneGeometry narrow(5, 2, glass(0.4, 0.2), CameraSpec{});
+  // 5 x 2 plate (the pane stretched over it): pixel 1 covers pane x 0.08-0.16; of its 3 x 3 samples
+  // (x = 0.093, 0.12, 0.147) one column falls in texel 0 (drop 7, coverage 1) and two in texel 1
+  // (drop 9, 0.75): drop 9 ranks first with 6/9 * 0.75 = 0.5, drop 7 second with 3/9.
+  const PaneGeometry narrow(5, 2, glass(0.4, 0.2), CameraSpec{}, FitMode::Stretch);
   const io::PixelBox small{0, 0, 4, 1};
   const PlateCryptomatte l5 = plate_cryptomatte(two_drops(), narrow, small, small);
   const float* p = l5.pairs.data() + 1 * PlateCryptomatte::kFloats;
