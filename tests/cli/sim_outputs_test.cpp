@@ -190,7 +190,7 @@ TEST(SimAov, DefaultResolutionIs1024WideAtThePaneAspect) {
       "oiiotool --info a.exr\ncat s.json",
       dir.path());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_THAT(r.output, ::testing::ContainsRegex("1024 x +512, 12 channel"));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("1024 x +512, 13 channel"));
   EXPECT_THAT(r.output, ::testing::ContainsRegex("\"resolution\": \\[\\s*1024,\\s*512\\s*\\]"));
 }
 

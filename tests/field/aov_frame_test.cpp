@@ -133,6 +133,36 @@ TEST(AovFrame, TwoCloseDropsAreOneShapeInMaskAndThickness) {
   EXPECT_EQ(g.at(AovChannel::Thickness, mid, 100), 0.0f);
 }
 
+TEST(AovFrame, DropIdIsThatOfTheDropMassPicks) {
+  // Two touching drops of 8 and 3 uL with ids 41 and 7: everywhere water is, id.Y is the id of
+  // the drop whose mass mass.Y holds (the one whose cap is highest there); 0 where dry.
+  const double theta = 60;
+  const double a = sim::cap_from_volume(8e-9, theta * kPi / 180).base_radius_m;
+  const RasterSpec raster{400, 100, 0.04, 0.01};
+  const double y = raster.y_of_row(50), x1 = 0.01;
+  std::vector<sim::Droplet> drops = {drop_at(x1, y, 8.0, theta),
+                                     drop_at(x1 + 1.6 * a, y, 3.0, theta)};
+  drops[0].id = 41;
+  drops[1].id = 7;
+  const HeightField field(drops, nullptr);
+  const AovFrame f = rasterise_aovs(field, nullptr, raster, {});
+  EXPECT_EQ(f.at(AovChannel::DropId, static_cast<int>(raster.col_of_x(x1)), 50), 41.0f);
+  EXPECT_EQ(f.at(AovChannel::DropId, static_cast<int>(raster.col_of_x(x1 + 1.6 * a)), 50), 7.0f);
+  int wet = 0;
+  for (int j = 0; j < raster.height; ++j) {
+    for (int i = 0; i < raster.width; ++i) {
+      const float id = f.at(AovChannel::DropId, i, j), mass = f.at(AovChannel::Mass, i, j);
+      if (mass == 0.0f) {
+        EXPECT_EQ(id, 0.0f);
+        continue;
+      }
+      ++wet;
+      EXPECT_EQ(id, mass > static_cast<float>(998.2 * 5e-9) ? 41.0f : 7.0f) << i << "," << j;
+    }
+  }
+  EXPECT_GT(wet, 100);
+}
+
 TEST(AovFrame, WetnessAndAffinityComeFromTheGrid) {
   sim::SurfaceGrid grid(2, 2, 0.02, 0.02);
   grid.film_m = {20e-6, 5e-6, 0.0, 5e-6};  // bottom-left, bottom-right, top-left, top-right

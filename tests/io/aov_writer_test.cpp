@@ -92,11 +92,12 @@ TEST_F(AovWriter, ExrheaderAndOiiotoolListChannelsAndAttributes) {
         "thickness.Y, 32-bit floating", "mask.Y, 16-bit floating", "forward.v, 16-bit floating"})
     EXPECT_THAT(eh, HasSubstr(s));
   const std::string oi = run("oiiotool --info -v " + path);
-  EXPECT_THAT(oi, ::testing::ContainsRegex("6 x +4, 12 channel"));
+  EXPECT_THAT(oi, ::testing::ContainsRegex("6 x +4, 13 channel"));
   // OpenEXR stores channels sorted by name.
   EXPECT_THAT(oi, HasSubstr("channel list: N.X (half), N.Y (half), N.Z (half), affinity.Y (half), "
                             "backward.u (half), backward.v (half), "
-                            "forward.u (half), forward.v (half), mask.Y (half), mass.Y (float), "
+                            "forward.u (half), forward.v (half), id.Y (float), mask.Y (half), "
+                            "mass.Y (float), "
                             "thickness.Y (float), wetness.Y (half)"));
   EXPECT_THAT(oi, HasSubstr("rivulet/paneSize: 1.2, 0.8"));
   EXPECT_THAT(oi, HasSubstr("rivulet/dropsSide: \"near\""));
@@ -123,9 +124,9 @@ TEST_F(AovWriter, EveryLosslessCompressionRoundTripsExactly) {
     EXPECT_EQ(parse_aov_compression(aov_compression_name(c)), c);
     const std::string out = run("/usr/bin/python3 -c \"import OpenImageIO as o; b = o.ImageBuf('" +
                                 path + "'); print(b.get_pixels(o.FLOAT).sum())\"");
-    // Sum over 12 channels x 24 pixels of (c+1)/2 + i/4 - j, with pixel 0 of thickness replaced.
+    // Sum over 13 channels x 24 pixels of (c+1)/2 + i/4 - j, with pixel 0 of thickness replaced.
     double expect = 0;
-    for (int ch = 0; ch < 12; ++ch)
+    for (int ch = 0; ch < 13; ++ch)
       for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 6; ++i) expect += (ch + 1) * 0.5 + i * 0.25 - j;
     expect += 1.2345678e-4 - 1.0;
