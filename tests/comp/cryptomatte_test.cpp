@@ -125,6 +125,27 @@ TEST(Cryptomatte, PixelsRankTheirDropsByCoverage) {
   }
 }
 
+TEST(Cryptomatte, ThroughACornerPinTheDropsMoveWithThePane) {
+  // The pane's 80 x 40 frame pinned at half size into (10, 5)-(50, 25) of an 80 x 40 plate; the
+  // left half of the pane holds drop 7, the right half drop 9 (texel columns 0-1 and 2-3).
+  const PaneGeometry geometry(80, 40, glass(0.4, 0.2), CameraSpec{}, FitMode::Stretch);
+  const Homography half =
+      Homography::rect_to_quad(80, 40, {Vec2(10, 25), Vec2(50, 25), Vec2(50, 5), Vec2(10, 5)});
+  PaneIds ids = two_drops();
+  ids.ids = {7, 7, 9, 9, 7, 7, 9, 9};
+  ids.coverage.assign(8, 1.0f);
+  const io::PixelBox display{0, 0, 79, 39};
+  const PlateCryptomatte layer = plate_cryptomatte(ids, geometry, display, display, &half);
+  const auto at = [&](int x, int y) {
+    return layer.pairs.data() + (static_cast<std::size_t>(y) * 80 + x) * PlateCryptomatte::kFloats;
+  };
+  EXPECT_EQ(at(20, 15)[0], cryptomatte_id("drop 7"));  // left half of the pinned pane
+  EXPECT_FLOAT_EQ(at(20, 15)[1], 1.0f);
+  EXPECT_EQ(at(40, 15)[0], cryptomatte_id("drop 9"));  // right half
+  EXPECT_EQ(at(2, 2)[1], 0.0f);                        // outside the pinned pane: no drop
+  EXPECT_EQ(at(60, 15)[1], 0.0f);
+}
+
 TEST(Cryptomatte, HoldoutScalesCoverageNotIds) {
   const PaneGeometry geometry(8, 4, glass(0.4, 0.2), CameraSpec{});
   const io::PixelBox display{0, 0, 7, 3};
