@@ -76,8 +76,8 @@ def test_aovs_equal_cli_exrs(tmp_path, small_config):
         assert cli["mask.Y"].max() > 0.5, "some water must show"
         for name, plane in cli.items():
             np.testing.assert_array_equal(written[name], plane, err_msg=name)
-            # the arrays are float; the EXR stores all but thickness and mass as half
-            stored = arrays[name] if name in ("thickness.Y", "mass.Y") else \
+            # the arrays are float; the EXR stores all but thickness, mass and id as half
+            stored = arrays[name] if name in ("thickness.Y", "mass.Y", "id.Y") else \
                 arrays[name].astype(np.float16).astype(np.float32)
             np.testing.assert_array_equal(stored, plane, err_msg=name)
 
