@@ -118,7 +118,9 @@ TEST(Cryptomatte, PixelsRankTheirDropsByCoverage) {
       float sum = 0;
       for (int r = 0; r < PlateCryptomatte::kRanks; ++r) {
         sum += q[2 * r + 1];
-        if (r > 0) EXPECT_LE(q[2 * r + 1], q[2 * r - 1]);
+        if (r > 0) {
+          EXPECT_LE(q[2 * r + 1], q[2 * r - 1]);
+        }
       }
       EXPECT_LE(sum, 1.0f + 1e-6f);
     }

@@ -28,7 +28,7 @@ struct CompImages {
   /// wanted: written as `<cryptomatte_layer>00.R/G/B/A`, `...01.R/G/B/A`, ... (always float).
   const std::vector<float>* cryptomatte = nullptr;
   int cryptomatte_floats = 0;
-  std::string cryptomatte_layer;
+  std::string cryptomatte_layer = {};  ///< the layer name, e.g. CryptoDrops
 };
 
 struct CompExrOptions {
