@@ -1,11 +1,15 @@
 # The Blender add-on's headless test (addon_test.py), run when `blender` is installed (Debian's
 # `blender` package, apt-get install blender). Without it the test reports itself skipped.
 find_program(RIVULET_BLENDER blender)
+# Debian's Blender takes its Python's prefix from the first `python3` on PATH: a pyenv or venv
+# python3 there gives Blender a Python without Debian's numpy. The tests see only `rivulet` and
+# the system's folders.
+set(rivulet_blender_path "/usr/local/bin:/usr/bin:/bin")
 # Blender's compositor reads every layer of a comp EXR (comp_layers_test.py): the CLI's, so it
 # runs whether or not the plugins are built.
 if(RIVULET_BLENDER)
   add_test(NAME plugins.blender.comp_layers
-           COMMAND "${CMAKE_COMMAND}" -E env "PATH=$<TARGET_FILE_DIR:rivulet>:$ENV{PATH}"
+           COMMAND "${CMAKE_COMMAND}" -E env "PATH=$<TARGET_FILE_DIR:rivulet>:${rivulet_blender_path}"
                    "${RIVULET_BLENDER}" -b --factory-startup --python-exit-code 1
                    --python "${CMAKE_CURRENT_SOURCE_DIR}/comp_layers_test.py" --
                    "${CMAKE_CURRENT_BINARY_DIR}/comp_layers_test")
@@ -23,7 +27,7 @@ endif()
 set(out "${CMAKE_CURRENT_BINARY_DIR}/addon_test")
 if(RIVULET_BLENDER)
   add_test(NAME plugins.blender.addon
-           COMMAND "${CMAKE_COMMAND}" -E env "PATH=$<TARGET_FILE_DIR:rivulet>:$ENV{PATH}"
+           COMMAND "${CMAKE_COMMAND}" -E env "PATH=$<TARGET_FILE_DIR:rivulet>:${rivulet_blender_path}"
                    "BLENDER_USER_CONFIG=${out}/config" "BLENDER_USER_SCRIPTS=${out}/scripts"
                    "${RIVULET_BLENDER}" -b --factory-startup --python-exit-code 1
                    --python "${CMAKE_CURRENT_SOURCE_DIR}/addon_test.py" --
