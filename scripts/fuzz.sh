@@ -28,6 +28,7 @@ mkdir -p "$seeds"/{config,frames,corner_pin,checkpoint,aov_header,vdb_header}
 cp tests/fuzz/seeds/config/* config/presets/*.yaml "$seeds/config/"
 cp tests/fuzz/seeds/frames/* "$seeds/frames/"
 cp tests/fuzz/seeds/corner_pin/* "$seeds/corner_pin/"
+cp tests/fuzz/seeds/vdb_header/* "$seeds/vdb_header/"  # what earlier runs found, fixed
 if [[ -x "$rivulet" ]]; then
   work=$(mktemp -d)
   printf 'seed: 1\npane: { width_m: 0.04, height_m: 0.03 }\ndrops:\n  - { volume_ul: 8, x_m: 0.02, y_m: 0.02 }\n' \

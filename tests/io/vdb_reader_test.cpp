@@ -160,7 +160,7 @@ TEST_F(VdbReaderTest, AMetadataValueLongerThanTheFileIsNamedBeforeItIsRead) {
   std::ofstream(damaged, std::ios::binary) << bytes;
   EXPECT_THAT(io_error(damaged, "droplets"),
               HasSubstr("VDB '" + damaged +
-                        "' is damaged: metadata entry 0 has a field of "
+                        "' is damaged: metadata entry 0 of 1 has a value of "
                         "2147483647 bytes"));
 }
 

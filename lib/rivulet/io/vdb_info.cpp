@@ -99,31 +99,12 @@ json grid_json(const openvdb::GridBase& grid) {
 
 }  // namespace
 
-namespace {
-
-// Why openvdb::io::File could not read `path`, as the comp's reader (vdb_reader.h) says it: that
-// one checks every grid's offsets against the file's size, so a truncated file is called
-// truncated by `info` as by `comp`. Empty when it finds nothing wrong before the grids.
-std::string layout_problem(const std::string& path) {
-  const std::string no_such_grid(1, '\0');
-  try {
-    read_vdb_grid(path, no_such_grid);
-  } catch (const IoError& e) {
-    const std::string message = e.message();
-    if (message.find("has no grid") == std::string::npos) return message;
-  } catch (...) {
-  }
-  return "";
-}
-
-}  // namespace
-
 nlohmann::json vdb_file_info(const std::string& path) {
   openvdb::initialize();
   check_vdb_format_version(path);
   // The comp's reader first: it checks the layout (names and grid offsets against the file's
-  // size) before anything is allocated from the file's numbers.
-  if (const std::string problem = layout_problem(path); !problem.empty()) throw IoError(problem);
+  // size) and every tree's blocks before anything is allocated from the file's numbers.
+  check_vdb_file(path);
   try {
     openvdb::io::File file(path);
     file.open(/*delayLoad=*/false);

@@ -10,12 +10,15 @@
 #include <streambuf>
 
 #include <fmt/format.h>
+#include <openvdb/Metadata.h>
 #include <openvdb/io/Archive.h>
+#include <openvdb/io/DelayedLoadMetadata.h>
 #include <openvdb/io/GridDescriptor.h>
 #include <openvdb/io/io.h>
 
 #include "rivulet/core/error.h"
 #include "rivulet/core/message_text.h"
+#include "rivulet/io/vdb_tree_check.h"
 
 namespace rivulet::io {
 
@@ -51,11 +54,11 @@ void check_format_version(const std::string& path, const unsigned char* head, st
   }
   const std::uint32_t version =
       head[8] | (head[9] << 8) | (head[10] << 16) | (static_cast<std::uint32_t>(head[11]) << 24);
-  if (version < openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP ||
+  if (version < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION ||
       version > openvdb::OPENVDB_FILE_VERSION) {
     throw IoError(fmt::format(
         "'{}' is not a readable OpenVDB file: format version {} (this build reads {} to {})", path,
-        version, static_cast<unsigned>(openvdb::OPENVDB_FILE_VERSION_ROOTNODE_MAP),
+        version, static_cast<unsigned>(openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION),
         openvdb::OPENVDB_FILE_VERSION));
   }
 }
@@ -84,27 +87,51 @@ void check_descriptor_names(std::istream& is, std::int64_t size, std::uint32_t f
   is.seekg(start);
 }
 
-// The same for the file's metadata (MetaMap::readMeta): a count, then per entry its name, its type
-// name and its value, each after its length; a damaged length of an unknown type's value had
-// OpenVDB copy gigabytes. Every length must fit in what is left of the file.
+// The same for the file's and each grid's metadata (MetaMap::readMeta): a count, then per entry
+// its name, its type name and its value, each after its length. OpenVDB reads each length
+// without checking that the read succeeded (past the end of the file it uses whatever the
+// variable held), copies an unknown type's value whole (a damaged length had it copy
+// gigabytes), and reads a fixed-size type's value by the type's size whatever the length says.
+// So all `count` entries must be in the file, every length must fit in what is left of it, and
+// a fixed-size value must have its type's size.
 void check_metadata_lengths(std::istream& is, std::int64_t size, const std::string& path) {
   const std::streampos start = is.tellg();
-  std::int32_t count = 0;
+  std::uint32_t count = 0;
   is.read(reinterpret_cast<char*>(&count), sizeof count);
-  for (std::int32_t entry = 0; is && entry < count; ++entry) {
-    for (int field = 0; field < 3; ++field) {
-      std::uint32_t length = 0;
-      is.read(reinterpret_cast<char*>(&length), sizeof length);
-      if (!is) break;  // MetaMap::readMeta reports the end of the file
-      const std::int64_t left = size - static_cast<std::int64_t>(is.tellg());
-      if (static_cast<std::int64_t>(length) > left) {
-        throw IoError(fmt::format(
-            "VDB '{}' is damaged: metadata entry {} has a field of {} bytes with {} bytes left "
-            "in the file",
-            path, entry, length, left));
+  if (!is) throw IoError(fmt::format("VDB '{}' is damaged: it ends inside its metadata", path));
+  for (std::uint32_t entry = 0; entry < count; ++entry) {
+    const auto length = [&](const char* field) {
+      std::uint32_t bytes = 0;
+      is.read(reinterpret_cast<char*>(&bytes), sizeof bytes);
+      if (!is) {
+        throw IoError(
+            fmt::format("VDB '{}' is damaged: its metadata ends inside entry {} of {}, before {}",
+                        path, entry, count, field));
       }
-      is.seekg(length, std::ios::cur);
+      const std::int64_t left = size - static_cast<std::int64_t>(is.tellg());
+      if (static_cast<std::int64_t>(bytes) > left) {
+        throw IoError(fmt::format(
+            "VDB '{}' is damaged: metadata entry {} of {} has {} of {} bytes with {} bytes left "
+            "in the file",
+            path, entry, count, field, bytes, left));
+      }
+      return bytes;
+    };
+    is.seekg(length("a name"), std::ios::cur);
+    std::string type(length("a type name"), '\0');
+    is.read(type.data(), static_cast<std::streamsize>(type.size()));
+    const std::uint32_t value_bytes = length("a value");
+    if (type != openvdb::StringMetadata::staticTypeName() &&
+        openvdb::Metadata::isRegisteredType(type)) {
+      const openvdb::Index32 type_bytes = openvdb::Metadata::createMetadata(type)->size();
+      if (value_bytes != type_bytes && type != openvdb::io::DelayedLoadMetadata::staticTypeName()) {
+        throw IoError(fmt::format(
+            "VDB '{}' is damaged: metadata entry {} of type {} has a value of {} bytes where "
+            "the type holds {}",
+            path, entry, type, value_bytes, type_bytes));
+      }
     }
+    is.seekg(value_bytes, std::ios::cur);
   }
   is.clear();
   is.seekg(start);
@@ -113,76 +140,162 @@ void check_metadata_lengths(std::istream& is, std::int64_t size, const std::stri
 // Archive's readers are protected: this class is the one place that calls them.
 class MemoryArchive : public openvdb::io::Archive {
  public:
-  openvdb::GridBase::Ptr read(std::istream& is, std::int64_t size, const std::string& path,
-                              const std::string& name) {
+  MemoryArchive(const char* data, std::int64_t size, const std::string& path)
+      : data_(data), size_(size), path_(path) {}
+
+  // The grid `name`, or null when openvdb::io::File must read it (an instance, or a file written
+  // as a stream). With `check_all`, every grid's tree is checked (vdb_tree_check.h), else only
+  // that of the grid asked for; an instance has every tree checked, as File reads them all.
+  openvdb::GridBase::Ptr read(std::istream& is, const std::string& name, bool check_all) {
     readHeader(is);
     openvdb::io::StreamMetadata::Ptr stream_meta(new openvdb::io::StreamMetadata);
     openvdb::io::setStreamMetadataPtr(is, stream_meta, /*transfer=*/false);
     openvdb::io::setVersion(is, libraryVersion(), fileVersion());
     openvdb::io::setDataCompression(is, compression());
     openvdb::MetaMap file_meta;
-    check_metadata_lengths(is, size, path);
+    check_metadata_lengths(is, size_, path_);
     file_meta.readMeta(is);
-    if (!inputHasGridOffsets()) return nullptr;  // a stream: see read_sequential_file
     const std::int32_t count = readGridCount(is);
     if (!is || count < 0) {
-      throw IoError(fmt::format("VDB '{}' is damaged: it ends inside its header", path));
+      throw IoError(fmt::format("VDB '{}' is damaged: it ends inside its header", path_));
     }
+    if (!inputHasGridOffsets()) return read_stream_layout(is, count, name);
+    const std::streampos first = is.tellg();
     std::string names;
     for (std::int32_t i = 0; i < count; ++i) {
-      openvdb::io::GridDescriptor gd;
-      check_descriptor_names(is, size, fileVersion(), path, i);
-      gd.read(is);
-      if (!is)
-        throw IoError(fmt::format("VDB '{}' is damaged: grid {} has no descriptor", path, i));
+      const openvdb::io::GridDescriptor gd = descriptor(is, i);
       const std::string grid_name = gd.gridName();
-      if (gd.getEndPos() > size) {
-        throw IoError(fmt::format(
-            "VDB '{}' is truncated: grid '{}' ends at byte {} but the file has {} bytes", path,
-            grid_name, gd.getEndPos(), size));
-      }
-      // An instance has no data blocks of its own (block offset 0).
-      const bool blocks_inside = gd.isInstance() || (gd.getGridPos() <= gd.getBlockPos() &&
-                                                     gd.getBlockPos() <= gd.getEndPos());
-      if (!(static_cast<std::int64_t>(is.tellg()) <= gd.getGridPos() &&
-            gd.getGridPos() <= gd.getEndPos() && blocks_inside)) {
-        throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' has offsets {}, {}, {}", path,
-                                  grid_name, gd.getGridPos(), gd.getBlockPos(), gd.getEndPos()));
-      }
-      check_grid_metadata(is, gd, size, path);
-      // An instance shares another grid's tree: openvdb::io::File connects the two.
-      if (grid_name == name && gd.isInstance()) return nullptr;
-      if (grid_name == name) {
-        if (!openvdb::GridBase::isRegistered(gd.gridType())) {
-          throw IoError(fmt::format("VDB '{}': grid '{}' has the unknown type {}", path, name,
-                                    gd.gridType()));
+      check_grid_metadata(is, gd.getGridPos());
+      if (grid_name == name && gd.isInstance() && !check_all) {
+        is.clear();
+        is.seekg(first);
+        for (std::int32_t k = 0; k < count; ++k) {
+          const openvdb::io::GridDescriptor other = descriptor(is, k);
+          if (!other.isInstance()) check_tree(is, other, other.getGridPos());
+          is.seekg(other.getEndPos());
         }
-        openvdb::GridBase::Ptr grid = openvdb::GridBase::createGrid(gd.gridType());
-        grid->setSaveFloatAsHalf(gd.saveFloatAsHalf());
-        is.seekg(gd.getGridPos());
-        Archive::readGrid(grid, gd, is);
-        if (!is) throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' is cut", path, name));
-        return grid;
+        return nullptr;
+      }
+      if (!gd.isInstance() && (check_all || grid_name == name)) {
+        check_tree(is, gd, gd.getGridPos());
+      }
+      if (grid_name == name) {
+        if (gd.isInstance()) return nullptr;  // openvdb::io::File connects it to its tree
+        return read_grid(is, gd, gd.getGridPos());
       }
       names += (names.empty() ? "" : ", ") + grid_name;
       is.seekg(gd.getEndPos());
     }
-    throw no_grid_error(path, name, names);
+    throw no_grid_error(path_, name, names);
   }
 
  private:
-  // A grid's own metadata, where Archive::readGrid reads it: after the grid's compression flags.
-  void check_grid_metadata(std::istream& is, const openvdb::io::GridDescriptor& gd,
-                           std::int64_t size, const std::string& path) const {
-    const std::streampos after = is.tellg();
-    is.seekg(gd.getGridPos());
-    if (fileVersion() >= openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION) {
-      is.seekg(sizeof(std::uint32_t), std::ios::cur);
+  // Grid descriptor `index`, its names' lengths and offsets checked against the file.
+  openvdb::io::GridDescriptor descriptor(std::istream& is, std::int32_t index) {
+    openvdb::io::GridDescriptor gd;
+    check_descriptor_names(is, size_, fileVersion(), path_, index);
+    gd.read(is);
+    if (!is)
+      throw IoError(fmt::format("VDB '{}' is damaged: grid {} has no descriptor", path_, index));
+    if (!inputHasGridOffsets()) return gd;
+    const std::string grid_name = gd.gridName();
+    if (gd.getEndPos() > size_) {
+      throw IoError(
+          fmt::format("VDB '{}' is truncated: grid '{}' ends at byte {} but the file has {} bytes",
+                      path_, grid_name, gd.getEndPos(), size_));
     }
-    check_metadata_lengths(is, size, path);
+    // An instance has no data blocks of its own (block offset 0).
+    const bool blocks_inside = gd.isInstance() || (gd.getGridPos() <= gd.getBlockPos() &&
+                                                   gd.getBlockPos() <= gd.getEndPos());
+    if (!(static_cast<std::int64_t>(is.tellg()) <= gd.getGridPos() &&
+          gd.getGridPos() <= gd.getEndPos() && blocks_inside)) {
+      throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' has offsets {}, {}, {}", path_,
+                                grid_name, gd.getGridPos(), gd.getBlockPos(), gd.getEndPos()));
+    }
+    return gd;
+  }
+
+  // A file written by openvdb::io::Stream: each grid's data follows its descriptor, and only
+  // walking a tree finds where it ends. Every grid is checked.
+  openvdb::GridBase::Ptr read_stream_layout(std::istream& is, std::int32_t count,
+                                            const std::string& name) {
+    openvdb::GridBase::Ptr found;
+    for (std::int32_t i = 0; i < count; ++i) {
+      const openvdb::io::GridDescriptor gd = descriptor(is, i);
+      const std::int64_t start = is.tellg();
+      check_grid_metadata(is, start);
+      const std::int64_t end = check_tree(is, gd, start);
+      if (!found && gd.gridName() == name && !gd.isInstance()) found = read_grid(is, gd, start);
+      is.clear();
+      is.seekg(end);
+    }
+    return found;  // null: openvdb::io::File reads it, or says the grid is not there
+  }
+
+  openvdb::GridBase::Ptr new_grid(const openvdb::io::GridDescriptor& gd) const {
+    if (!openvdb::GridBase::isRegistered(gd.gridType())) {
+      throw IoError(fmt::format("VDB '{}': grid '{}' has the unknown type {}", path_, gd.gridName(),
+                                gd.gridType()));
+    }
+    openvdb::GridBase::Ptr grid = openvdb::GridBase::createGrid(gd.gridType());
+    grid->setSaveFloatAsHalf(gd.saveFloatAsHalf());
+    return grid;
+  }
+
+  openvdb::GridBase::Ptr read_grid(std::istream& is, const openvdb::io::GridDescriptor& gd,
+                                   std::int64_t grid_pos) {
+    openvdb::GridBase::Ptr grid = new_grid(gd);
+    is.clear();
+    is.seekg(grid_pos);
+    Archive::readGrid(grid, gd, is);
+    if (!is)
+      throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' is cut", path_, gd.gridName()));
+    return grid;
+  }
+
+  // The grid's tree checked block by block before OpenVDB reads it: its compression flags,
+  // metadata and transform are read as Archive::readGrid reads them, to find where it starts.
+  // Returns the byte after the grid.
+  std::int64_t check_tree(std::istream& is, const openvdb::io::GridDescriptor& gd,
+                          std::int64_t grid_pos) {
+    const std::streampos after = is.tellg();
+    openvdb::GridBase::Ptr grid = new_grid(gd);
+    is.clear();
+    is.seekg(grid_pos);
+    std::uint32_t grid_compression = 0;
+    is.read(reinterpret_cast<char*>(&grid_compression), sizeof grid_compression);
+    grid->readMeta(is);
+    grid->readTransform(is);
+    if (!is) {
+      throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' is cut", path_, gd.gridName()));
+    }
+    std::int64_t end = is.tellg();
+    if (!gd.isInstance()) {
+      const bool offsets = inputHasGridOffsets();
+      const VdbTreeSpan span{end, offsets ? gd.getBlockPos() : -1, offsets ? gd.getEndPos() : -1};
+      const VdbTreeFormat format{fileVersion(), grid_compression, gd.saveFloatAsHalf(),
+                                 grid->baseTree().type()};
+      end = check_vdb_tree(data_, static_cast<std::size_t>(size_), span, format, path_,
+                           gd.gridName());
+    }
+    is.clear();
+    is.seekg(after);
+    return end;
+  }
+
+  // A grid's own metadata, where Archive::readGrid reads it: after the grid's compression flags.
+  void check_grid_metadata(std::istream& is, std::int64_t grid_pos) const {
+    const std::streampos after = is.tellg();
+    is.seekg(grid_pos);
+    is.seekg(sizeof(std::uint32_t), std::ios::cur);
+    check_metadata_lengths(is, size_, path_);
     is.clear();
     is.seekg(after);
   }
+
+  const char* data_;
+  std::int64_t size_;
+  const std::string& path_;
 };
 
 // A file written as a stream (openvdb::io::Stream) has no grid offsets to check, and an instanced
@@ -210,7 +323,12 @@ void check_vdb_format_version(const std::string& path) {
   check_format_version(path, head.data(), static_cast<std::size_t>(in.gcount()));
 }
 
-openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string& name) {
+namespace {
+
+// The grid `name` of `path`, every tree checked with `check_all`; null when `name` is empty and
+// the file has been checked.
+openvdb::GridBase::Ptr read_checked(const std::string& path, const std::string& name,
+                                    bool check_all) {
   openvdb::initialize();
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw IoError(fmt::format("cannot open VDB '{}'", path));
@@ -226,7 +344,16 @@ openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string&
   MemoryBuffer buffer(bytes.get(), static_cast<std::size_t>(size));
   std::istream is(&buffer);
   try {
-    if (auto grid = MemoryArchive().read(is, size, path, name)) return grid;
+    MemoryArchive archive(bytes.get(), size, path);
+    if (name.empty()) {
+      try {
+        archive.read(is, name, /*check_all=*/true);
+      } catch (const IoError& e) {
+        if (e.message().find("has no grid") == std::string::npos) throw;
+      }
+      return nullptr;
+    }
+    if (auto grid = archive.read(is, name, check_all)) return grid;
     bytes.reset();
     return read_sequential_file(path, name);
   } catch (const Error&) {
@@ -236,6 +363,17 @@ openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string&
   } catch (const std::exception& e) {
     throw IoError(fmt::format("reading VDB '{}': {}", path, core::shortened(e.what())));
   }
+}
+
+}  // namespace
+
+openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string& name) {
+  if (name.empty()) throw IoError(fmt::format("VDB '{}': no grid name asked for", path));
+  return read_checked(path, name, /*check_all=*/false);
+}
+
+void check_vdb_file(const std::string& path) {
+  read_checked(path, "", /*check_all=*/true);
 }
 
 }  // namespace rivulet::io

@@ -9,7 +9,9 @@
 /// with a garbage message of up to gigabytes. Here every grid descriptor's end is checked
 /// against the file's size before a grid is read, so a cut file is named as cut. A file written
 /// as a stream (openvdb::io::Stream: no grid offsets), or a grid that is an instance of another
-/// (sharing its tree), is left to openvdb::io::File.
+/// (sharing its tree), is left to openvdb::io::File. Before OpenVDB reads a tree, the size of
+/// each of its blocks is checked against its node (vdb_tree_check.h): OpenVDB 10.0 reads a
+/// damaged block past its buffer.
 #pragma once
 
 #include <string>
@@ -19,12 +21,17 @@
 namespace rivulet::io {
 
 /// Throws IoError naming `path` unless it starts with an OpenVDB header of a format version this
-/// build reads (OpenVDB itself only logs a warning and reads on).
+/// build reads: 222 (OpenVDB 2.0's, with node-mask compression) to this OpenVDB's own. OpenVDB
+/// itself only logs a warning and reads on.
 void check_vdb_format_version(const std::string& path);
 
 /// The grid called `name` of the .vdb file `path` (the first, if several share the name).
 /// Throws IoError naming the file when it cannot be opened, is not an OpenVDB file, is
 /// truncated or damaged, or has no grid `name` (the message lists the grids it has).
 openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string& name);
+
+/// Checks the whole file as read_vdb_grid checks one grid: its layout and every grid's tree.
+/// Throws IoError naming what is wrong; returns when openvdb::io::File may read it.
+void check_vdb_file(const std::string& path);
 
 }  // namespace rivulet::io
