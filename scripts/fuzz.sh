@@ -81,7 +81,8 @@ for t in "${targets[@]}"; do
     fi
   done
   echo "fuzz: $t corpus: $(find "$corpus" -maxdepth 1 -type f | wc -l) files"
-  if ls "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-* "$corpus"/oom-* > /dev/null 2>&1; then
+  if [[ -n $(find "$corpus" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'leak-*' \
+    -o -name 'timeout-*' -o -name 'oom-*' \) -print -quit) ]]; then
     failed+=("$t")
   fi
 done

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <istream>
+#include <limits>
 #include <memory>
 #include <streambuf>
 
@@ -15,6 +17,7 @@
 #include <openvdb/io/DelayedLoadMetadata.h>
 #include <openvdb/io/GridDescriptor.h>
 #include <openvdb/io/io.h>
+#include <openvdb/math/Maps.h>
 
 #include "rivulet/core/error.h"
 #include "rivulet/core/message_text.h"
@@ -87,6 +90,56 @@ void check_descriptor_names(std::istream& is, std::int64_t size, std::uint32_t f
   is.seekg(start);
 }
 
+// The value of a "__delayedload" metadata entry (io::DelayedLoadMetadata::readValue), `bytes`
+// long, at the stream's position: a leaf count, then a mask byte per leaf and a compressed size
+// per leaf (each block stored raw, or Blosc-compressed after its byte count; no sizes is a count
+// of 2^32-1). OpenVDB sizes its arrays by the count and trusts the Blosc headers, so the count
+// must be one the file can hold (a leaf takes at least its 64-byte mask) and each block must fit
+// in the value with a header that matches it.
+void check_delayed_load_value(std::istream& is, std::uint32_t bytes, std::int64_t file_size,
+                              const std::string& path, std::uint32_t entry) {
+  if (bytes == 0) return;
+  std::string value(bytes, '\0');
+  is.read(value.data(), bytes);
+  std::size_t at = 0;
+  const auto fail = [&](const std::string& what) {
+    return IoError(fmt::format("VDB '{}' is damaged: metadata entry {} (delayed-load table) {}",
+                               path, entry, what));
+  };
+  const auto u32 = [&]() {
+    if (value.size() - at < 4) throw fail("ends early");
+    std::uint32_t v = 0;
+    std::memcpy(&v, value.data() + at, 4);
+    at += 4;
+    return v;
+  };
+  const std::uint32_t count = u32();
+  if (static_cast<std::int64_t>(count) * 64 > file_size) {
+    throw fail(fmt::format("counts {} leaves, more than the file can hold", count));
+  }
+  const auto array = [&](std::uint32_t stored, std::uint64_t element_bytes) {
+    const std::uint64_t raw = count * element_bytes;
+    if (stored == 0) {
+      if (raw > value.size() - at) throw fail("has an array longer than its value");
+      at += raw;
+      return;
+    }
+    if (stored > value.size() - at || stored < 16) throw fail("has a block that does not fit");
+    std::uint32_t nbytes = 0, cbytes = 0;  // Blosc's header: output and input sizes
+    std::memcpy(&nbytes, value.data() + at + 4, 4);
+    std::memcpy(&cbytes, value.data() + at + 12, 4);
+    // compression::bloscCompress pads a short array (to 128 bytes), and the reader sizes its
+    // buffer by the header.
+    if (nbytes < raw || nbytes > std::max<std::uint64_t>(raw, 256) || cbytes != stored) {
+      throw fail("has a Blosc block whose header does not match it");
+    }
+    at += stored;
+  };
+  array(u32(), 1);
+  const std::uint32_t sizes = u32();
+  if (sizes != std::numeric_limits<std::uint32_t>::max()) array(sizes, 8);
+}
+
 // The same for the file's and each grid's metadata (MetaMap::readMeta): a count, then per entry
 // its name, its type name and its value, each after its length. OpenVDB reads each length
 // without checking that the read succeeded (past the end of the file it uses whatever the
@@ -121,10 +174,14 @@ void check_metadata_lengths(std::istream& is, std::int64_t size, const std::stri
     std::string type(length("a type name"), '\0');
     is.read(type.data(), static_cast<std::streamsize>(type.size()));
     const std::uint32_t value_bytes = length("a value");
+    if (type == openvdb::io::DelayedLoadMetadata::staticTypeName()) {
+      check_delayed_load_value(is, value_bytes, size, path, entry);
+      continue;
+    }
     if (type != openvdb::StringMetadata::staticTypeName() &&
         openvdb::Metadata::isRegisteredType(type)) {
       const openvdb::Index32 type_bytes = openvdb::Metadata::createMetadata(type)->size();
-      if (value_bytes != type_bytes && type != openvdb::io::DelayedLoadMetadata::staticTypeName()) {
+      if (value_bytes != type_bytes) {
         throw IoError(fmt::format(
             "VDB '{}' is damaged: metadata entry {} of type {} has a value of {} bytes where "
             "the type holds {}",
@@ -265,6 +322,7 @@ class MemoryArchive : public openvdb::io::Archive {
     std::uint32_t grid_compression = 0;
     is.read(reinterpret_cast<char*>(&grid_compression), sizeof grid_compression);
     grid->readMeta(is);
+    check_transform_name(is, gd);
     grid->readTransform(is);
     if (!is) {
       throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' is cut", path_, gd.gridName()));
@@ -281,6 +339,21 @@ class MemoryArchive : public openvdb::io::Archive {
     is.clear();
     is.seekg(after);
     return end;
+  }
+
+  // math::Transform::read starts with its map's type name, allocated by the length before it,
+  // and names an unknown one whole in its message.
+  void check_transform_name(std::istream& is, const openvdb::io::GridDescriptor& gd) const {
+    const std::streampos at = is.tellg();
+    std::uint32_t length = 0;
+    is.read(reinterpret_cast<char*>(&length), sizeof length);
+    std::string map(std::min<std::uint32_t>(length, 256), '\0');
+    is.read(map.data(), static_cast<std::streamsize>(map.size()));
+    if (!is || length > 256 || !openvdb::math::MapRegistry::isRegistered(map)) {
+      throw IoError(fmt::format("VDB '{}' is damaged: grid '{}' has no transform of a known kind",
+                                path_, gd.gridName()));
+    }
+    is.seekg(at);
   }
 
   // A grid's own metadata, where Archive::readGrid reads it: after the grid's compression flags.
