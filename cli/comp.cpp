@@ -175,7 +175,8 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 4.0));
   cmd->add_option("--trails", job.trails.frames,
-                  "Frames blended into trails, this one included (1: off)")
+                  "Frame-blended trails, a stylised effect (thesis 13.5): frames blended, this one "
+                  "included (default 1: off; the film on the glass is always rendered)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--trail-alpha", job.trails.alpha, "Blending factor of the trails")
@@ -212,10 +213,15 @@ void setup_comp(CLI::App& app, CommonOptions& common) {
   cmd->add_option("--fog", job.look.fog, "Condensation density 0..1, cleared by the water")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--film-strength", job.look.film_strength,
+                  "Scale of the water film's refraction and scatter (1: physical; 0: none)")
+      ->capture_default_str()
+      ->check(non_negative_number());
   cmd->add_option("--film-blur-px", job.look.film_blur_px, "Blur of fully wet film")
       ->capture_default_str()
       ->check(non_negative_number());
-  cmd->add_option("--film-distort-px", job.look.film_distort_px, "Ripple of fully wet film")
+  cmd->add_option("--film-distort-px", job.look.film_distort_px,
+                  "fBm ripple of fully wet film, on top of its refraction")
       ->capture_default_str()
       ->check(non_negative_number());
   cmd->add_option("--highlight", job.look.highlight_intensity,

@@ -521,6 +521,7 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     LookSettings look = setup.look;
     look.focus_m = optics.geometry().camera().focus_m.value_or(job.plate_distance_m);
     look.shutter = job.shutter;
+    look.plate_distance_m = job.plate_distance_m;
     look.motion = water.motion;
     CompResult result = composite_frame(plate, water.field, optics.geometry(), optics.optics(),
                                         look, job.layers, optics.pin());

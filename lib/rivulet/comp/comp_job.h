@@ -39,10 +39,10 @@ struct CompJob {
   std::optional<std::string> drops_side;     ///< must match the AOV header when given
   std::optional<double> glass_thickness_mm;  ///< must match the AOV header when given
   double plate_distance_m = 10.0;
-  std::string plate_depth;     ///< channel of the plate with depth (metres)
-  std::string env;             ///< lat-long image the water reflects (`--env`); empty: uniform
-  std::string env_colorspace;  ///< its colour space; empty: the working space
-  TrailOptions trails{12, 0.07};
+  std::string plate_depth;       ///< channel of the plate with depth (metres)
+  std::string env;               ///< lat-long image the water reflects (`--env`); empty: uniform
+  std::string env_colorspace;    ///< its colour space; empty: the working space
+  TrailOptions trails{1, 0.07};  ///< frame blending, a stylised effect: off (1 frame) by default
   LookSettings look;
   OpticsSettings optics;
   int max_bounces = 8;

@@ -18,6 +18,7 @@
 #include "rivulet/comp/image/fbm_noise.h"
 #include "rivulet/comp/image/mip_pyramid.h"
 #include "rivulet/comp/image/motion_blur.h"
+#include "rivulet/comp/water_film.h"
 
 namespace rivulet::comp {
 
@@ -87,6 +88,8 @@ struct Frame {
   io::Plate& drops_buf;                        // the drops layer, and the drops to defocus
   io::PixelBox disp, wet, out_win, shade_win;  // shade_win: pixels that take the general path
   Homography to_virtual;
+  const Homography* pin;
+  double film_px_per_radian = 0;
   double coc_px = 0;
   bool fog = false;
   bool late_drops = false;  // drops go to drops_buf, blurred (defocus, shutter), laid over last
@@ -97,7 +100,7 @@ struct Frame {
 
 Frame::Frame(const io::Plate& plate_, const WaterField& water, const PaneGeometry& geometry_,
              const DropOptics& optics_, const LookSettings& look_, const LayerSet& layers_,
-             const Homography* pin, CompResult& result_, io::Plate& drops_buf_)
+             const Homography* pin_, CompResult& result_, io::Plate& drops_buf_)
     : plate(plate_),
       geometry(geometry_),
       optics(optics_),
@@ -105,7 +108,8 @@ Frame::Frame(const io::Plate& plate_, const WaterField& water, const PaneGeometr
       layers(layers_),
       result(result_),
       drops_buf(drops_buf_),
-      disp(plate_.display_window) {
+      disp(plate_.display_window),
+      pin(pin_) {
   coc_px = look.defocus ? geometry.coc_px(geometry.pane_distance_m(), look.focus_m) : 0.0;
   if (coc_px < 1.0) coc_px = 0.0;
   const double streak_px = look.shutter > 0 && look.motion
@@ -116,6 +120,7 @@ Frame::Frame(const io::Plate& plate_, const WaterField& water, const PaneGeometr
   const double margin = glass_shift_px(geometry) + 2.0 + coc_px + streak_px;
   wet = wet_window(water, geometry, disp, margin, pin);
   to_virtual = pin ? pin->inverse() : Homography();
+  film_px_per_radian = comp::film_px_per_radian(geometry, look.plate_distance_m);
   fog = look.fog > 0;
   out_win = united(plate.data_window, wet);
   if (fog) out_win = united(out_win, disp);
@@ -170,19 +175,28 @@ class BandTrace {
   std::vector<DropSample>& traced_;
 };
 
-// The plate seen through the glass beside the drops: through the wet film (soft blur and
-// ripple) and the fog the water clears. `film_px` is where the film makes the pixel look.
+// The plate seen through the glass beside the drops: through the wet film (water_film.h: its
+// refraction, scatter and soft blur, and the optional fBm ripple) and the fog the water clears.
+// `film_px` is where the film makes the pixel look. With a corner pin the film's shift is
+// worked out in the pane's frame and mapped onto the plate.
 std::array<float, 4> shade_background(const Frame& f, const WaterTexel& w, const float* base, int x,
                                       int y, Vec2& film_px) {
   std::array<float, 4> bg{base[0], base[1], base[2], base[3]};
   const LookSettings& look = f.look;
-  if (w.wetness > 0 && (look.film_blur_px > 0 || look.film_distort_px > 0)) {
-    const Vec2 v = f.to_virtual.apply(film_px);
-    const Vec2 pane = f.geometry.pixel_to_pane(v.x, v.y);
-    const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
-    film_px += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
+  if (w.wetness > 0 &&
+      (look.film_strength > 0 || look.film_blur_px > 0 || look.film_distort_px > 0)) {
+    const Vec2 v = f.pin ? f.to_virtual.apply(film_px) : film_px;
+    Vec2 shift = film_shift_px(w, f.film_px_per_radian, look.film_strength);
+    if (look.film_distort_px > 0) {
+      const Vec2 pane = f.geometry.pixel_to_pane(v.x, v.y);
+      const Imath::V2f n = fbm2(pane.x / kFilmNoiseCellM, pane.y / kFilmNoiseCellM, 17);
+      shift += Vec2(n.x, -n.y) * (look.film_distort_px * w.wetness);
+    }
+    film_px = f.pin ? f.pin->apply(v + shift) : v + shift;
     bg = f.mip->filtered(film_px.x + f.disp.min_x, film_px.y + f.disp.min_y,
                          1.0 + look.film_blur_px * w.wetness);
+    const float t = film_transmittance(w.wetness, look.film_strength);
+    for (int k = 0; k < 3; ++k) bg[k] *= t;
   }
   if (f.fog) {
     const float fog =

@@ -1,9 +1,10 @@
 /// @file compositor.h
 /// @brief One frame of the comp (DESIGN.md "Compositing" steps 4-8, in the working space): the
-/// wet film's soft blur and ripple, fog that the water clears, the drops through the chosen
-/// DropOptics (sampled through a mip pyramid, since drops minify the scene strongly) with
-/// Fresnel reflection, highlights and tint, defocus, and the optional layers (drops-only and
-/// trails-only premultiplied RGBA, and the STMap of the refraction in Nuke's convention).
+/// wet film as a thin refracting layer of water (water_film.h) with its soft blur, fog that the
+/// water clears, the drops through the chosen DropOptics (sampled through a mip pyramid, since
+/// drops minify the scene strongly) with Fresnel reflection, highlights and tint, defocus, and the
+/// optional layers (drops-only and trails-only premultiplied RGBA, and the STMap of the refraction
+/// in Nuke's convention).
 ///
 /// The plate comes in premultiplied (as OpenEXR stores it) and in the working space; colour
 /// conversion and un/re-premultiplication around it are the caller's (comp_job.h).
@@ -27,8 +28,10 @@ namespace rivulet::comp {
 struct LookSettings {
   std::optional<std::array<float, 3>> tint;  ///< transmission per millimetre of water (RGB)
   double fog = 0;                            ///< 0-1 condensation density
+  double film_strength = 1;                  ///< scale of the film's refraction and scatter
   double film_blur_px = 6;                   ///< blur of fully wet film
-  double film_distort_px = 2;                ///< ripple of fully wet film
+  double film_distort_px = 2;                ///< fBm ripple of fully wet film, on top
+  double plate_distance_m = 10;              ///< the scene's distance, for the film's refraction
   std::array<float, 3> environment_rgb{0.03f, 0.03f, 0.03f};  ///< what the water reflects
   std::shared_ptr<const EnvironmentMap> environment;  ///< `--env`; environment_rgb when empty
   double highlight_intensity = 4;                     ///< light seen in specular highlights

@@ -15,6 +15,9 @@ namespace {
 
 using C = field::AovChannel;
 
+// A film steeper than this (about 84 degrees) is read as this steep.
+constexpr float kMinFilmNormalZ = 0.1f;
+
 inline float clamp01(float v) {
   return std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
 }
@@ -62,6 +65,14 @@ WaterField blend_water(field::AovFrame&& current,
   if (current.plane(C::Wetness).size() == field.coverage.size()) {
     field.wetness = std::move(current.plane(C::Wetness));
   }
+  // The film's slope comes from the current frame's normals where no drop covers it, before the
+  // blend lays older water over them: the film is what is on the glass now, not an echo.
+  const bool film =
+      std::any_of(field.wetness.begin(), field.wetness.end(), [](float v) { return v > 0; });
+  if (film) {
+    field.film_gx.assign(field.coverage.size(), 0.0f);
+    field.film_gy.assign(field.coverage.size(), 0.0f);
+  }
   if (trails) field.trail.assign(field.coverage.size(), 0.0f);
   tbb::parallel_for(0, h, [&](int j) {
     for (int i = 0; i < w; ++i) {
@@ -71,6 +82,12 @@ WaterField blend_water(field::AovFrame&& current,
       const float h_cur = std::max(0.0f, finite_or_zero(field.thickness_m[k]));
       const float cx = finite_or_zero(field.nx[k]), cy = finite_or_zero(field.ny[k]),
                   cz = finite_or_zero(field.nz[k]);
+      if (film && !(m > 0) && field.wetness[k] > 0) {
+        // N = normalize(-dh/dx, -dh/dy, +-1) (docs/aov-spec.md), so dh/dx = -N.x / |N.z|.
+        const float inv_nz = 1.0f / std::max(kMinFilmNormalZ, std::abs(cz));
+        field.film_gx[k] = -cx * inv_nz;
+        field.film_gy[k] = -cy * inv_nz;
+      }
       float tm = 0, th = 0, tx = 0, ty = 0, tz = 0;
       if (trails) {
         auto blend = [&](float mf, float hf, float nxf, float nyf, float nzf) {

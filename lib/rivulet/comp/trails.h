@@ -22,7 +22,8 @@ struct TrailOptions {
 /// optional); its planes are taken over. `earlier` holds frames k - N + 1 .. k - 1 (oldest first;
 /// fewer at the start of a sequence; more than N - 1 are ignored from the front), each with
 /// mask, thickness and N, the size of `current` (ValueError otherwise). Non-finite values are
-/// read as no water.
+/// read as no water. Where the current frame has film (wetness > 0) and no drop, the film's
+/// slope (film_gx, film_gy) is taken from the current frame's normals, whatever the trails.
 WaterField blend_water(field::AovFrame&& current,
                        const std::vector<const field::AovFrame*>& earlier,
                        const TrailOptions& options, double pane_width_m, double pane_height_m);

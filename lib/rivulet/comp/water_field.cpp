@@ -14,6 +14,8 @@ WaterField::WaterField(int width, int height, double pane_width_m, double pane_h
   ny.assign(n, 0.0f);
   nz.assign(n, 1.0f);
   wetness.assign(n, 0.0f);
+  film_gx.assign(n, 0.0f);
+  film_gy.assign(n, 0.0f);
   trail.assign(n, 0.0f);
 }
 
@@ -35,6 +37,8 @@ WaterTexel WaterField::at(int i, int j) const {
   t.ny = ny[k];
   t.nz = nz[k];
   t.wetness = wetness.empty() ? 0.0f : wetness[k];
+  t.film_gx = film_gx.empty() ? 0.0f : film_gx[k];
+  t.film_gy = film_gy.empty() ? 0.0f : film_gy[k];
   t.trail = trail.empty() ? 0.0f : trail[k];
   return t;
 }
@@ -47,6 +51,8 @@ void WaterField::set(int i, int j, const WaterTexel& t) {
   ny[k] = t.ny;
   nz[k] = t.nz;
   if (!wetness.empty()) wetness[k] = t.wetness;
+  if (!film_gx.empty()) film_gx[k] = t.film_gx;
+  if (!film_gy.empty()) film_gy[k] = t.film_gy;
   if (!trail.empty()) trail[k] = t.trail;
 }
 
@@ -62,12 +68,17 @@ WaterTexel WaterField::sample(double x_m, double y_m) const {
   out.nz = 0;
   float water_w = 0;
   const bool has_wet = !wetness.empty(), has_trail = !trail.empty();
+  const bool has_slope = !film_gx.empty();
   for (int k = 0; k < 4; ++k) {
     if (xs[k] < 0 || ys[k] < 0 || xs[k] >= width_ || ys[k] >= height_) continue;
     const std::size_t i = index(xs[k], ys[k]);
     const float c = coverage[i];
     out.coverage += w[k] * c;
     if (has_wet) out.wetness += w[k] * wetness[i];
+    if (has_slope) {
+      out.film_gx += w[k] * film_gx[i];
+      out.film_gy += w[k] * film_gy[i];
+    }
     if (c > 0) {
       const float ww = w[k] * c;
       water_w += ww;

@@ -1,9 +1,10 @@
 /// @file water_field.h
 /// @brief The water the compositor shades, in pane space (one texel per AOV pixel, the AOV
 /// raster convention of DESIGN.md "Units and coordinates"), as float planes: coverage,
-/// thickness, the unit water-surface normal, film wetness, and how much of the coverage is trail
-/// (frame blending, thesis 13.5) rather than the current frame's drops. Built by trails.h from
-/// the AOV planes, which it takes over (no copy).
+/// thickness, the unit water-surface normal, film wetness and the slope of the film's thickness
+/// (the current frame's film, water_film.h), and how much of the coverage is trail (frame
+/// blending, thesis 13.5) rather than the current frame's drops. Built by trails.h from the AOV
+/// planes, which it takes over (no copy).
 #pragma once
 
 #include <cstddef>
@@ -17,11 +18,13 @@ struct WaterTexel {
   float thickness_m = 0;         ///< water height above the glass
   float nx = 0, ny = 0, nz = 1;  ///< unit normal, water to air, world space
   float wetness = 0;             ///< 0-1 film wetness
-  float trail = 0;               ///< share of `coverage` that is trail, 0-1
+  float film_gx = 0,
+        film_gy = 0;  ///< slope of the film's thickness (pane axes, y up), 0 under drops
+  float trail = 0;    ///< share of `coverage` that is trail, 0-1
 };
 
 /// Planes of width x height texels, row 0 at the top of a pane of pane_width_m x pane_height_m.
-/// `wetness` and `trail` may be empty (no film, no trails).
+/// `wetness`, `film_gx`/`film_gy` and `trail` may be empty (no film, a flat film, no trails).
 class WaterField {
  public:
   WaterField() = default;
@@ -45,7 +48,7 @@ class WaterField {
     return coverage[k] > 0 || (!wetness.empty() && wetness[k] > 0);
   }
 
-  std::vector<float> coverage, thickness_m, nx, ny, nz, wetness, trail;
+  std::vector<float> coverage, thickness_m, nx, ny, nz, wetness, film_gx, film_gy, trail;
 
  private:
   int width_ = 0, height_ = 0;
