@@ -1,9 +1,10 @@
 // `rivulet demo`: the first five minutes. Renders the procedural night-street plate, writes a
 // config extending the `aged-window` preset with rain, then runs the real workflow as child
 // processes of this same executable, without a shell: `rivulet sim` (AOV EXRs and VDBs),
-// `rivulet comp` (refract, trails) and `rivulet review` (JPEGs through an OCIO display/view,
-// a contact sheet, an MP4 when ffmpeg is installed). At the end it prints the time of each
-// stage, what it wrote where, and the commands it ran, so the newcomer can redo each by hand.
+// `rivulet comp` (refract, with the film the drops leave) and `rivulet review` (JPEGs through an
+// OCIO display/view, a contact sheet, an MP4 when ffmpeg is installed). At the end it prints the
+// time of each stage, what it wrote where, and the commands it ran, so the newcomer can redo each
+// by hand.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -246,8 +247,7 @@ class DemoRun {
   }
 
   // The AOVs are rendered at half the plate's size: the comp samples them in pane space, drops
-  // stay 5-20 AOV pixels wide, and reading 12 frames of them for the trails of every comp frame
-  // costs a quarter as much (it is most of the demo's time at full size).
+  // stay 5-20 AOV pixels wide, and reading them for every comp frame costs a quarter as much.
   std::string aov_resolution() const {
     return fmt::format("{}x{}", std::max(16, res_.width / 2), std::max(16, res_.height / 2));
   }
@@ -269,12 +269,12 @@ class DemoRun {
   }
 
   void run_comp() {
-    run_rivulet("comp",
-                {"comp", "--plate", path("plate/street.####.exr"), "--plate-colorspace",
-                 kStreetPlateColorspace, "--aov", path("aov/drops.####.exr"), "--mode", "refract",
-                 "--trails", "12", "--frames", frames_, "--out", path("comp/wet.####.exr"),
-                 "--out-colorspace", "ACEScg"},
-                {path("comp/wet.####.exr")});
+    run_rivulet(
+        "comp",
+        {"comp", "--plate", path("plate/street.####.exr"), "--plate-colorspace",
+         kStreetPlateColorspace, "--aov", path("aov/drops.####.exr"), "--mode", "refract",
+         "--frames", frames_, "--out", path("comp/wet.####.exr"), "--out-colorspace", "ACEScg"},
+        {path("comp/wet.####.exr")});
   }
 
   void run_review() {

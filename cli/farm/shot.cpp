@@ -34,7 +34,7 @@ const core::Schema& shot_schema() {
         .string("plate.missing_frames", "error", {"error", "black", "hold"},
                 "a plate frame that is missing")
         .string("comp.mode", "refract", {"distort", "refract", "raytrace"}, "drop optics")
-        .integer("comp.trails", 12, 1, 1000, "frames blended into trails")
+        .integer("comp.trails", 1, 1, 1000, "frames blended into trails (1: off)")
         .number("comp.trail_alpha", 0.07, 0, 1, "blending factor of the trails")
         .number("comp.plate_distance_m", 10.0, 1e-6, 1e9, "distance of the scene behind the glass")
         .string("comp.out_colorspace", "", {}, "colour space of the comp (empty: working space)")

@@ -34,7 +34,7 @@ struct Shot {
   // comp
   std::string plate, plate_colorspace, missing_frames = "error";
   std::string mode = "refract";
-  int trails = 12;
+  int trails = 1;
   double trail_alpha = 0.07;
   double plate_distance_m = 10.0;
   std::string out_colorspace, fit, layers;

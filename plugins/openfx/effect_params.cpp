@@ -138,7 +138,7 @@ void define_water_page(OfxParamSetHandle set) {
                 "Must match the AOVs (rivulet/glassThickness); 0: from the AOVs", 0, 0, 1000, 20);
   define_int(set, page, "maxBounces", "Max bounces", "Ray bounces in raytrace mode", 8, 1, 64);
   define_int(set, page, "trails", "Trails",
-             "Frames blended into trails, this one included (1: off)", 12, 1, 1000);
+             "Frames blended into trails, this one included (1: off)", 1, 1, 1000);
   define_double(set, page, "trailAlpha", "Trail alpha", "Blending factor of the trails", 0.07, 0, 1,
                 1);
 }
@@ -243,6 +243,7 @@ EffectParams read_params(OfxImageEffectHandle instance, OfxTime time) {
   if (const double f = r.real("fstop"); f > 0) s.camera.fstop = f;
   if (const double f = r.real("focusM"); f > 0) s.camera.focus_m = f;
   s.optics.plate_distance_m = r.real("plateDistanceM");
+  s.look.plate_distance_m = s.optics.plate_distance_m;  // the film refracts onto the same scene
   s.fit = static_cast<comp::FitMode>(r.integer("fit"));
   s.layers.drops = p.output == OutputChoice::drops;
   s.layers.stmap = p.output == OutputChoice::stmap;

@@ -183,7 +183,7 @@ void bind_comp(py::module_& m) {
       py::arg("frames") = py::none(), py::arg("mode") = "refract", py::arg("vdb") = "",
       py::arg("out_colorspace") = "", py::arg("display") = "", py::arg("view") = "",
       py::arg("ocio") = py::none(), py::arg("layers") = std::vector<std::string>{},
-      py::arg("trails") = 12, py::arg("trail_alpha") = 0.07, py::arg("focal_mm") = py::none(),
+      py::arg("trails") = 1, py::arg("trail_alpha") = 0.07, py::arg("focal_mm") = py::none(),
       py::arg("filmback_mm") = py::none(), py::arg("fstop") = py::none(),
       py::arg("focus_m") = py::none(), py::arg("fit") = py::none(), py::arg("corner_pin") = "",
       py::arg("env") = "", py::arg("env_colorspace") = "", py::arg("drops_side") = py::none(),

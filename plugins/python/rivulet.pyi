@@ -98,7 +98,7 @@ def read_aov(path: str, channels: Optional[Sequence[str]] = None) -> AovImage: .
 def comp(plate: str, plate_colorspace: str, aov: str, out: str, *,
          frames: Union[int, str, None] = None, mode: str = "refract", vdb: str = "",
          out_colorspace: str = "", display: str = "", view: str = "", ocio: Optional[str] = None,
-         layers: Sequence[str] = (), trails: int = 12, trail_alpha: float = 0.07,
+         layers: Sequence[str] = (), trails: int = 1, trail_alpha: float = 0.07,
          focal_mm: Optional[float] = None, filmback_mm: Optional[float] = None,
          fstop: Optional[float] = None, focus_m: Optional[float] = None,
          fit: Optional[str] = None, corner_pin: str = "", env: str = "", env_colorspace: str = "",

@@ -125,7 +125,7 @@ TEST(LongDemo, SmallRunWritesEveryOutputAndPrintsTheCommandsItRan) {
   ASSERT_EQ(commands.size(), 3u) << r.output;
   EXPECT_EQ(commands[0].rfind("rivulet sim --config out/demo.yaml --frames 1-4 --aov ", 0), 0u);
   EXPECT_NE(commands[1].find("--plate-colorspace ACEScg"), std::string::npos) << commands[1];
-  EXPECT_NE(commands[1].find("--mode refract --trails 12"), std::string::npos) << commands[1];
+  EXPECT_NE(commands[1].find("--mode refract --frames"), std::string::npos) << commands[1];
   EXPECT_NE(commands[2].find("--display \"sRGB - Display\" --view \"ACES 1.0 - SDR Video\""),
             std::string::npos)
       << commands[2];
