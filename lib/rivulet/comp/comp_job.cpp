@@ -194,32 +194,52 @@ class JobSetup {
   }
 };
 
-// The droplets level set of each frame for raytrace. OpenVDB reads a grid on one thread, so each
-// frame's is read beside other work: the first beside the set-up and the first plate and AOV
-// reads, the next while this frame is shaded. A pending read is waited for by its future's
-// destructor on every way out.
+// The face of the glass the drops of an AOV header sit on: 0 near side, -thickness far side.
+double drops_face_z(const io::AovHeader& header) {
+  return header.drops_side == sim::DropsSide::Far ? -header.glass_thickness_m : 0.0;
+}
+
+// A frame's droplets level set and its mesh on the glass face its AOV header names.
+struct FrameDroplets {
+  openvdb::FloatGrid::Ptr grid;
+  std::shared_ptr<DropletMesh> mesh;
+  double face_z = 0;
+};
+
+// The droplets level set of each frame for raytrace, read and meshed beside other work: OpenVDB
+// reads a grid on one thread, and the mesh needs only the grid and the glass face (from the
+// frame's AOV header), so the first frame's is read and meshed beside the set-up and the first
+// plate and AOV reads, the next one's while this frame is written. A pending read is waited for
+// by its future's destructor on every way out.
 class DropletsPrefetch {
  public:
   DropletsPrefetch(const CompJob& job, const CompPlan& plan)
       : frames_(plan.frames),
         raytrace_(job.mode == CompMode::Raytrace),
-        vdb_(raytrace_ ? core::FramePattern::parse(job.vdb) : core::FramePattern{}) {}
-  /// Starts reading the level set of frames[index] (nothing past the last frame or without
-  /// raytrace).
+        vdb_(raytrace_ ? core::FramePattern::parse(job.vdb) : core::FramePattern{}),
+        aov_(core::FramePattern::parse(job.aov)) {}
+  /// Starts reading and meshing the level set of frames[index] (nothing past the last frame or
+  /// without raytrace).
   void start(std::size_t index) {
     if (raytrace_ && index < frames_.size()) {
-      pending_ =
-          std::async(std::launch::async, io::read_droplets_grid, vdb_.expand(frames_[index]));
+      pending_ = std::async(std::launch::async,
+                            [vdb = vdb_.expand(frames_[index]), aov = aov_.expand(frames_[index])] {
+                              FrameDroplets d;
+                              d.grid = io::read_droplets_grid(vdb);
+                              d.face_z = drops_face_z(io::read_aov_header(aov));
+                              d.mesh = std::make_shared<DropletMesh>(*d.grid, d.face_z);
+                              return d;
+                            });
     }
   }
-  /// The level set started last (null without raytrace).
-  openvdb::FloatGrid::Ptr take() { return raytrace_ ? pending_.get() : nullptr; }
+  /// The level set and mesh started last (empty without raytrace).
+  FrameDroplets take() { return raytrace_ ? pending_.get() : FrameDroplets{}; }
 
  private:
   const std::vector<int>& frames_;
   bool raytrace_;
-  core::FramePattern vdb_;
-  std::future<openvdb::FloatGrid::Ptr> pending_;
+  core::FramePattern vdb_, aov_;
+  std::future<FrameDroplets> pending_;
 };
 
 // A warning for `count` NaN/Inf values that converting `what` from `from` to `to` made.
@@ -321,15 +341,15 @@ void check_aov_header(const CompJob& job, const io::AovHeader& header, const std
   }
 }
 
-FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame,
-                      RunConsistency& consistency) {
+// The AOV images of a frame's water: its trail history, oldest first, then the frame itself
+// (with wetness, and the motion and id channels the job needs).
+std::vector<io::AovImage> read_frame_aovs(const CompJob& job, const CompPlan& plan,
+                                          const core::FramePattern& aov, int frame) {
   static const std::vector<field::AovChannel> kShadeChannels = {
       field::AovChannel::Mask, field::AovChannel::Thickness, field::AovChannel::NormalX,
       field::AovChannel::NormalY, field::AovChannel::NormalZ};
-  const std::vector<int> history = trail_frames(frame, job.trails, plan.aov_frames);
   std::vector<io::AovImage> aovs;
-  aovs.reserve(history.size());
-  for (int h : history) {
+  for (int h : trail_frames(frame, job.trails, plan.aov_frames)) {
     std::vector<field::AovChannel> channels = kShadeChannels;
     if (h == frame) channels.push_back(field::AovChannel::Wetness);
     if (h == frame && needs_motion(job)) {
@@ -337,8 +357,42 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
                                        field::AovChannel::BackwardU, field::AovChannel::BackwardV});
     }
     if (h == frame && job.layers.cryptomatte) channels.push_back(field::AovChannel::DropId);
-    aovs.push_back(io::read_aov_exr(setup.aov.expand(h), channels));
-    consistency.check_aov(aovs.back().header, setup.aov.expand(h));
+    aovs.push_back(io::read_aov_exr(aov.expand(h), channels));
+  }
+  return aovs;
+}
+
+// The AOVs of each frame, read beside other work (OpenEXR inflates them on its own threads): the
+// first frame's beside the set-up and the first plate, the next frame's while this one is shaded
+// and written. A pending read is waited for by its future's destructor on every way out.
+class AovPrefetch {
+ public:
+  AovPrefetch(const CompJob& job, const CompPlan& plan)
+      : job_(job), plan_(plan), aov_(core::FramePattern::parse(job.aov)) {}
+  /// Starts reading the AOVs of frames[index] (nothing past the last frame).
+  void start(std::size_t index) {
+    if (index < plan_.frames.size()) {
+      pending_ = std::async(std::launch::async, [this, frame = plan_.frames[index]] {
+        return read_frame_aovs(job_, plan_, aov_, frame);
+      });
+    }
+  }
+  /// The AOVs started last.
+  std::vector<io::AovImage> take() { return pending_.get(); }
+
+ private:
+  const CompJob& job_;
+  const CompPlan& plan_;
+  core::FramePattern aov_;
+  std::future<std::vector<io::AovImage>> pending_;
+};
+
+// The water of `frame` from its AOVs (read_frame_aovs), checked against the run so far.
+FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame,
+                      std::vector<io::AovImage> aovs, RunConsistency& consistency) {
+  const std::vector<int> history = trail_frames(frame, job.trails, plan.aov_frames);
+  for (std::size_t i = 0; i < aovs.size(); ++i) {
+    consistency.check_aov(aovs[i].header, setup.aov.expand(history[i]));
   }
   FrameWater water;
   water.header = aovs.back().header;
@@ -349,7 +403,7 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
   for (std::size_t i = 0; i + 1 < aovs.size(); ++i) earlier.push_back(&aovs[i].frame);
   water.field = blend_water(std::move(aovs.back().frame), earlier, job.trails,
                             water.header.pane_width_m, water.header.pane_height_m);
-  water.frames = static_cast<int>(history.size());
+  water.frames = static_cast<int>(aovs.size());
   return water;
 }
 
@@ -369,7 +423,7 @@ GlassSpec glass_of(const io::AovHeader& header) {
 class FrameOptics {
  public:
   FrameOptics(const CompJob& job, const CompPlan& plan, int frame, const io::Plate& plate,
-              const FrameWater& water, const openvdb::FloatGrid::Ptr& droplets)
+              const FrameWater& water, const FrameDroplets& droplets)
       : glass_(glass_of(water.header)),
         width_(static_cast<int>(plate.display_window.width())),
         height_(plan.corner_pin ? pane_filled_height(width_, glass_)
@@ -390,8 +444,10 @@ class FrameOptics {
     }
     const OpticsContext context{geometry_, water.field, settings};
     if (job.mode == CompMode::Raytrace) {
-      const double face = glass_.side == sim::DropsSide::Far ? -glass_.thickness_m : 0.0;
-      mesh_ = std::make_shared<DropletMesh>(*droplets, face);
+      const double face = drops_face_z(water.header);
+      mesh_ = droplets.mesh && droplets.face_z == face
+                  ? droplets.mesh
+                  : std::make_shared<DropletMesh>(*droplets.grid, face);
       drop_optics_ = std::make_unique<RaytraceOptics>(context, mesh_, job.max_bounces);
     } else {
       drop_optics_ = make_drop_optics(job.mode, context);
@@ -493,7 +549,7 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
 
 // Renders frames[index]: plate, water, optics, shading, output, each step timed.
 CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const JobSetup& setup,
-                             DropletsPrefetch& droplets, std::size_t index,
+                             DropletsPrefetch& droplets, AovPrefetch& aovs, std::size_t index,
                              RunConsistency& consistency) {
   const int frame = plan.frames[index];
   CompFrameReport report;
@@ -505,17 +561,17 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     const io::Plate plate = read_working_plate(job, setup, frame, report.warnings, holdout);
     consistency.check_plate(plate);
     report.plate_s = seconds_since(clock);
-    const FrameWater water = read_water(job, plan, setup, frame, consistency);
+    const FrameWater water = read_water(job, plan, setup, frame, aovs.take(), consistency);
+    aovs.start(index + 1);
     report.trail_frames = water.frames;
     report.water_s = seconds_since(clock);
-    const openvdb::FloatGrid::Ptr droplet_grid = droplets.take();
-    if (droplet_grid) {
+    const FrameDroplets droplet_set = droplets.take();
+    if (const openvdb::FloatGrid::Ptr& droplet_grid = droplet_set.grid) {
       const auto hash = (*droplet_grid)[io::kAttrConfigHash];
       consistency.check_vdb(hash ? hash->str() : "",
                             core::FramePattern::parse(job.vdb).expand(frame));
     }
-    const FrameOptics optics(job, plan, frame, plate, water, droplet_grid);
-    droplets.start(index + 1);
+    const FrameOptics optics(job, plan, frame, plate, water, droplet_set);
     report.triangles = optics.triangles();
     report.optics_s = seconds_since(clock);
     LookSettings look = setup.look;
@@ -539,6 +595,7 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     report.wet_pixels = result.wet_pixels;
     report.coc_px = result.coc_px;
     report.shade_s = seconds_since(clock);
+    droplets.start(index + 1);
     write_frame(job, setup, plate, holdout, result, crypto ? &*crypto : nullptr, report.output,
                 report.warnings);
     report.write_s = seconds_since(clock);
@@ -671,11 +728,13 @@ std::vector<CompFrameReport> run_comp_job(
   const CompPlan plan = plan_comp_job(job);
   DropletsPrefetch droplets(job, plan);
   droplets.start(0);
+  AovPrefetch aovs(job, plan);
+  aovs.start(0);
   const JobSetup setup(job, plan);
   std::vector<CompFrameReport> reports;
   RunConsistency consistency;
   for (std::size_t index = 0; index < plan.frames.size(); ++index) {
-    reports.push_back(render_frame(job, plan, setup, droplets, index, consistency));
+    reports.push_back(render_frame(job, plan, setup, droplets, aovs, index, consistency));
     if (on_frame) on_frame(reports.back());
   }
   return reports;

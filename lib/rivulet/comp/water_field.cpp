@@ -74,10 +74,12 @@ WaterTexel WaterField::sample(double x_m, double y_m) const {
     const std::size_t i = index(xs[k], ys[k]);
     const float c = coverage[i];
     out.coverage += w[k] * c;
-    if (has_wet) out.wetness += w[k] * wetness[i];
-    if (has_slope) {
-      out.film_gx += w[k] * film_gx[i];
-      out.film_gy += w[k] * film_gy[i];
+    if (has_wet && wetness[i] > 0) {
+      out.wetness += w[k] * wetness[i];
+      if (has_slope) {  // the slope is 0 where the glass is dry
+        out.film_gx += w[k] * film_gx[i];
+        out.film_gy += w[k] * film_gy[i];
+      }
     }
     if (c > 0) {
       const float ww = w[k] * c;
