@@ -149,9 +149,12 @@ class BandTrace {
         y0_(y0 - 1),
         width_(f.wet.empty() ? 0 : f.wet.max_x - x0_ + 2),
         traced_(buffer) {
-    traced_.clear();
-    if (f.wet.empty() || y1 < f.wet.min_y - 1 || y0 > f.wet.max_y + 1) return;
+    if (f.wet.empty() || y1 < f.wet.min_y - 1 || y0 > f.wet.max_y + 1) {
+      traced_.clear();
+      return;
+    }
     const int y_end = y1 + 1, x_end = f.wet.max_x + 1;
+    // Every entry is assigned below, so the buffer of the band before is reused as it is.
     traced_.resize(static_cast<std::size_t>(width_) * (y_end - y0_ + 1));
     for (int y = y0_; y <= y_end; ++y) {
       for (int x = x0_; x <= x_end; ++x) {
@@ -160,6 +163,7 @@ class BandTrace {
         if (contains(f.wet, x, y)) {
           s = f.optics.trace(px, py);
         } else {
+          s = DropSample{};
           s.sample_px = Vec2(px, py);
         }
       }
