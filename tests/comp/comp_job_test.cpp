@@ -17,6 +17,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "comp/comp_job_fixture.h"
 #include "error_text.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/output_check.h"
@@ -30,120 +31,7 @@ namespace rivulet::comp {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr double kPaneW = 0.2, kPaneH = 0.1;
-constexpr int kW = 320, kH = 160;
-
-class CompJobTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("rivulet-comp-job-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  // AOVs of frames first..last: one drop sliding down 4 mm a frame (none when `dry`).
-  void write_aovs(const std::string& pattern, int first, int last, bool dry = false,
-                  const std::string& vdb_pattern = "") {
-    for (int f = first; f <= last; ++f) {
-      std::vector<sim::Droplet> drops;
-      if (!dry) {
-        sim::Droplet d;
-        d.id = 1;
-        d.x_m = 0.1;
-        d.y_m = 0.07 - 0.004 * f;
-        d.vy_m_s = -0.004 * 24;  // 4 mm a frame at the AOVs' 24 fps
-        d.volume_m3 = 20e-9;
-        d.contact_angle_rad = 80.0 * M_PI / 180.0;
-        drops.push_back(d);
-        sim::Droplet e = d;
-        e.id = 2;
-        e.x_m = 0.05;
-        e.y_m = 0.05;
-        e.vy_m_s = 0;  // at rest
-        e.volume_m3 = 8e-9;
-        drops.push_back(e);
-      }
-      const field::HeightField hf(drops, nullptr);
-      field::RasterSpec raster{kW, kH, kPaneW, kPaneH};
-      const field::AovFrame frame = field::rasterise_aovs(hf, nullptr, raster, {});
-      io::AovHeader header;
-      header.frame = f;
-      header.pane_width_m = kPaneW;
-      header.pane_height_m = kPaneH;
-      header.glass_thickness_m = 0.005;
-      io::write_aov_exr(expand(pattern, f), frame, header);
-      if (!vdb_pattern.empty()) io::write_vdb(expand(vdb_pattern, f), hf, header);
-    }
-  }
-
-  // Plate frames with a gradient, a data window inside the display window, and a timecode.
-  void write_plates(const std::string& pattern, int first, int last,
-                    Imf::Compression compression = Imf::ZIP_COMPRESSION) {
-    for (int f = first; f <= last; ++f) {
-      Imf::Header header(kW, kH);
-      header.compression() = compression;
-      header.dataWindow() = Imath::Box2i({10, 5}, {kW - 21, kH - 11});
-      Imf::addTimeCode(header, Imf::TimeCode(10, 0, 0, f));
-      const int w = kW - 30, h = kH - 15;
-      std::vector<float> rgba(static_cast<std::size_t>(w) * h * 4);
-      for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-          float* p = &rgba[(static_cast<std::size_t>(y) * w + x) * 4];
-          p[0] = 0.05f + 0.9f * x / w;
-          p[1] = 0.05f + 0.5f * y / h + 0.01f * f;
-          p[2] = 0.3f + 0.2f * std::sin(x * 0.2f);
-          p[3] = 1.0f;
-        }
-      }
-      Imf::FrameBuffer fb;
-      const char* names[4] = {"R", "G", "B", "A"};
-      for (int c = 0; c < 4; ++c) {
-        header.channels().insert(names[c], Imf::Channel(Imf::HALF));
-      }
-      std::vector<std::vector<Imath::half>> halves(4, std::vector<Imath::half>(rgba.size() / 4));
-      for (std::size_t i = 0; i < rgba.size() / 4; ++i) {
-        for (int c = 0; c < 4; ++c) halves[c][i] = Imath::half(rgba[i * 4 + c]);
-      }
-      for (int c = 0; c < 4; ++c) {
-        fb.insert(names[c], Imf::Slice::Make(Imf::HALF, halves[c].data(), header.dataWindow(),
-                                             sizeof(Imath::half), sizeof(Imath::half) * w));
-      }
-      Imf::OutputFile out(expand(pattern, f).c_str(), header);
-      out.setFrameBuffer(fb);
-      out.writePixels(h);
-    }
-  }
-
-  static std::string expand(const std::string& pattern, int f) {
-    const std::size_t at = pattern.find("####");
-    char digits[16];
-    std::snprintf(digits, sizeof digits, "%04d", f);
-    return pattern.substr(0, at) + digits + pattern.substr(at + 4);
-  }
-
-  CompJob job(const std::string& aov, const std::string& out, const std::string& frames) {
-    CompJob j;
-    j.plate = path("plate.####.exr");
-    j.plate_colorspace = "ACEScg";
-    j.aov = aov;
-    j.out = out;
-    j.frames = frames;
-    j.out_color.colorspace = "ACEScg";
-    j.trails = {3, 0.3};
-    j.layers = {true, true, true};
-    j.ocio = std::string(RIVULET_SOURCE_DIR) + "/config/ocio/config.ocio";
-    return j;
-  }
-
-  fs::path dir_;
-};
+using namespace testing;  // the fixture (comp/comp_job_fixture.h)
 
 struct Channels {
   Imath::Box2i data, display;
@@ -343,39 +231,6 @@ TEST_F(CompJobTest, CornerPinPutsTheRefractionWhereTheHomographySays) {
   EXPECT_FLOAT_EQ(value_at(b, "drops.A", kW / 2, kH / 4), 0.0f);
 }
 
-TEST_F(CompJobTest, CornerPinMissingFrameIsNamedBeforeRendering) {
-  write_plates(path("plate.####.exr"), 1, 3);
-  write_aovs(path("a.####.exr"), 1, 3);
-  std::ofstream(path("pin.txt")) << "1 0 0 320 0 320 160 0 160\n3 0 0 320 0 320 160 0 160\n";
-  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1-3");
-  j.corner_pin = path("pin.txt");
-  EXPECT_THAT([&] { plan_comp_job(j); },
-              ::testing::ThrowsMessage<FrameError>(::testing::AllOf(
-                  ::testing::HasSubstr(path("pin.txt")), ::testing::HasSubstr("frame 2"))));
-}
-
-TEST_F(CompJobTest, FrameRangeMismatchNamesBoth) {
-  write_plates(path("plate.####.exr"), 1, 3);
-  write_aovs(path("a.####.exr"), 2, 5);
-  EXPECT_THAT([&] { plan_comp_job(job(path("a.####.exr"), path("o.####.exr"), "1-5")); },
-              ::testing::ThrowsMessage<FrameError>(::testing::AllOf(
-                  ::testing::HasSubstr("plate '" + path("plate.####.exr") + "' has frames 1-3"),
-                  ::testing::HasSubstr("AOVs '" + path("a.####.exr") + "' have frames 2-5"))));
-}
-
-TEST_F(CompJobTest, MissingAovFrameIsNamed) {
-  write_plates(path("plate.####.exr"), 1, 5);
-  write_aovs(path("a.####.exr"), 1, 5);
-  fs::remove(path("a.0003.exr"));
-  EXPECT_THAT([&] { plan_comp_job(job(path("a.####.exr"), path("o.####.exr"), "1-5")); },
-              ::testing::ThrowsMessage<FrameError>(
-                  ::testing::HasSubstr("AOV frame 3 is missing: '" + path("a.0003.exr") + "'")));
-  // Frame 4 alone needs frame 3 for its trails.
-  EXPECT_THAT([&] { plan_comp_job(job(path("a.####.exr"), path("o.####.exr"), "4")); },
-              ::testing::ThrowsMessage<FrameError>(
-                  ::testing::HasSubstr("AOV frame 3 (for the trails of frame 4) is missing")));
-}
-
 TEST_F(CompJobTest, HeaderValuesGivenOnTheCommandLineMustMatch) {
   write_plates(path("plate.####.exr"), 1, 1);
   write_aovs(path("a.####.exr"), 1, 1);
@@ -400,44 +255,6 @@ TEST_F(CompJobTest, AovsOfAnotherPaneMidRunAreNamed) {
   EXPECT_THAT([&] { run_comp_job(job(path("a.####.exr"), path("o.####.exr"), "1-3")); },
               ::testing::ThrowsMessage<ValueError>(
                   ::testing::HasSubstr("AOV '" + path("a.0003.exr") + "': rivulet/paneSize")));
-}
-
-TEST_F(CompJobTest, ContradictoryOrSilentOptionsAreRefused) {
-  const std::string aov = path("a.####.exr"), out = path("o.####.exr");
-  CompJob j = job(aov, out, "1");
-  j.out_color.view = "ACES 1.0 - SDR Video";
-  EXPECT_EQ(test::error_text<UsageError>([&] { plan_comp_job(j); }), "--view needs --display");
-  j.out_color.display = "sRGB";
-  j.out_color.colorspace = "ACEScg";
-  EXPECT_EQ(test::error_text<UsageError>([&] { plan_comp_job(j); }),
-            "--display/--view and --out-colorspace both choose the output's colours: give one");
-  j = job(aov, out, "1");
-  j.look.fog = std::nan("");
-  EXPECT_EQ(test::error_text<UsageError>([&] { plan_comp_job(j); }),
-            "--fog nan: expected a density from 0 to 1");
-  EXPECT_EQ(test::error_text<FrameError>([&] { plan_comp_job(job(aov, out, "1,1,2,1")); }),
-            "--frames '1,1,2,1' names frame 1 more than once (each frame is rendered once)");
-}
-
-TEST_F(CompJobTest, OutputNamingAnInputIsRefused) {
-  write_plates(path("plate.####.exr"), 1, 1);
-  write_aovs(path("a.####.exr"), 1, 1);
-  EXPECT_EQ(test::error_text<core::OutputError>(
-                [&] { plan_comp_job(job(path("a.####.exr"), path("a.####.exr"), "1")); }),
-            "--out '" + path("a.0001.exr") + "' would overwrite the input '" + path("a.0001.exr") +
-                "' (--aov)");
-}
-
-TEST_F(CompJobTest, JsonNamingAnInputIsRefusedBeforeWork) {
-  write_plates(path("plate.####.exr"), 1, 1);
-  write_aovs(path("a.####.exr"), 1, 1);
-  std::ofstream(path("pin.txt")) << "1 0 0 320 0 320 160 0 160\n";
-  CompJob j = job(path("a.####.exr"), path("o.####.exr"), "1");
-  j.corner_pin = path("pin.txt");
-  j.json = path("pin.txt");
-  EXPECT_EQ(test::error_text<core::OutputError>([&] { plan_comp_job(j); }),
-            "--json '" + path("pin.txt") + "' would overwrite the input '" + path("pin.txt") +
-                "' (--corner-pin)");
 }
 
 TEST_F(CompJobTest, ADamagedEnvIsNamedAsTheEnvNotAPlate) {
