@@ -1,12 +1,12 @@
-// `rivulet comp` as a library call (DESIGN.md "Compositing"): the plan (every check before the
-// first frame), then each frame rendered alone in named steps: read the plate, read the water,
-// set up the optics, shade, write. See comp_job.h.
+// `rivulet comp` as a library call (DESIGN.md "Compositing"): after the plan (comp_plan.cpp),
+// each frame rendered alone in named steps: read the plate, read the water, set up the optics,
+// shade, write. See comp_job.h.
 #include "rivulet/comp/comp_job.h"
+#include "rivulet/comp/comp_plan.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <future>
 #include <memory>
 
@@ -23,7 +23,6 @@
 #include "rivulet/core/atomic_file.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/frames.h"
-#include "rivulet/core/output_check.h"
 #include "rivulet/core/version.h"
 #include "rivulet/io/aov_reader.h"
 #include "rivulet/io/comp_exr_writer.h"
@@ -35,8 +34,6 @@
 
 namespace rivulet::comp {
 
-namespace fs = std::filesystem;
-
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point& t0) {
@@ -44,22 +41,6 @@ double seconds_since(std::chrono::steady_clock::time_point& t0) {
   const double s = std::chrono::duration<double>(t1 - t0).count();
   t0 = t1;
   return s;
-}
-
-bool has(const std::vector<int>& sorted, int f) {
-  return std::binary_search(sorted.begin(), sorted.end(), f);
-}
-
-// The frames of history before `frame` that trails need, oldest first, then `frame`.
-std::vector<int> trail_frames(int frame, const TrailOptions& trails,
-                              const std::vector<int>& aov_frames) {
-  std::vector<int> out;
-  const int first_on_disk = aov_frames.empty() ? frame : aov_frames.front();
-  for (int f = frame - std::max(1, trails.frames) + 1; f < frame; ++f) {
-    if (f >= first_on_disk) out.push_back(f);
-  }
-  out.push_back(frame);
-  return out;
 }
 
 // Camera from the job, else from the plate's metadata, else 35 mm on a 36 mm back.
@@ -95,33 +76,6 @@ void premultiply(io::Plate& plate) {
     for (int k = 0; k < 3; ++k) plate.rgba[i + k] *= plate.rgba[i + 3];
   }
   plate.premultiplied = true;
-}
-
-// The one output check (core/output_check.h): every file the job reads, --out for every frame.
-void check_comp_outputs(const CompJob& job, const CompPlan& plan) {
-  const auto plate = core::FramePattern::parse(job.plate);
-  std::vector<int> aov_frames;
-  for (int f : plan.frames) {
-    for (int h : trail_frames(f, job.trails, plan.aov_frames)) aov_frames.push_back(h);
-  }
-  core::RunFiles files;
-  if (plate.has_token()) {
-    files.input("--plate", plate, plan.frames);
-  } else {
-    files.input("--plate", job.plate);
-  }
-  files.input("--aov", core::FramePattern::parse(job.aov), aov_frames);
-  if (job.mode == CompMode::Raytrace) {
-    files.input("--vdb", core::FramePattern::parse(job.vdb), plan.frames);
-  }
-  files.input("--corner-pin", job.corner_pin).input("--env", job.env);
-  if (!job.holdout.empty()) {
-    files.input("--holdout", core::FramePattern::parse(job.holdout), plan.frames);
-  }
-  if (job.ocio) files.input("--ocio", *job.ocio);
-  files.output("--out", core::FramePattern::parse(job.out), plan.frames);
-  files.output("--json", job.json);
-  files.check({job.no_clobber});
 }
 
 // The `--env` image, read as plates are; its errors name it as what it is, not as a plate.
@@ -194,32 +148,52 @@ class JobSetup {
   }
 };
 
-// The droplets level set of each frame for raytrace. OpenVDB reads a grid on one thread, so each
-// frame's is read beside other work: the first beside the set-up and the first plate and AOV
-// reads, the next while this frame is shaded. A pending read is waited for by its future's
-// destructor on every way out.
+// The face of the glass the drops of an AOV header sit on: 0 near side, -thickness far side.
+double drops_face_z(const io::AovHeader& header) {
+  return header.drops_side == sim::DropsSide::Far ? -header.glass_thickness_m : 0.0;
+}
+
+// A frame's droplets level set and its mesh on the glass face its AOV header names.
+struct FrameDroplets {
+  openvdb::FloatGrid::Ptr grid;
+  std::shared_ptr<DropletMesh> mesh;
+  double face_z = 0;
+};
+
+// The droplets level set of each frame for raytrace, read and meshed beside other work: OpenVDB
+// reads a grid on one thread, and the mesh needs only the grid and the glass face (from the
+// frame's AOV header), so the first frame's is read and meshed beside the set-up and the first
+// plate and AOV reads, the next one's while this frame is written. A pending read is waited for
+// by its future's destructor on every way out.
 class DropletsPrefetch {
  public:
   DropletsPrefetch(const CompJob& job, const CompPlan& plan)
       : frames_(plan.frames),
         raytrace_(job.mode == CompMode::Raytrace),
-        vdb_(raytrace_ ? core::FramePattern::parse(job.vdb) : core::FramePattern{}) {}
-  /// Starts reading the level set of frames[index] (nothing past the last frame or without
-  /// raytrace).
+        vdb_(raytrace_ ? core::FramePattern::parse(job.vdb) : core::FramePattern{}),
+        aov_(core::FramePattern::parse(job.aov)) {}
+  /// Starts reading and meshing the level set of frames[index] (nothing past the last frame or
+  /// without raytrace).
   void start(std::size_t index) {
     if (raytrace_ && index < frames_.size()) {
-      pending_ =
-          std::async(std::launch::async, io::read_droplets_grid, vdb_.expand(frames_[index]));
+      pending_ = std::async(std::launch::async,
+                            [vdb = vdb_.expand(frames_[index]), aov = aov_.expand(frames_[index])] {
+                              FrameDroplets d;
+                              d.grid = io::read_droplets_grid(vdb);
+                              d.face_z = drops_face_z(io::read_aov_header(aov));
+                              d.mesh = std::make_shared<DropletMesh>(*d.grid, d.face_z);
+                              return d;
+                            });
     }
   }
-  /// The level set started last (null without raytrace).
-  openvdb::FloatGrid::Ptr take() { return raytrace_ ? pending_.get() : nullptr; }
+  /// The level set and mesh started last (empty without raytrace).
+  FrameDroplets take() { return raytrace_ ? pending_.get() : FrameDroplets{}; }
 
  private:
   const std::vector<int>& frames_;
   bool raytrace_;
-  core::FramePattern vdb_;
-  std::future<openvdb::FloatGrid::Ptr> pending_;
+  core::FramePattern vdb_, aov_;
+  std::future<FrameDroplets> pending_;
 };
 
 // A warning for `count` NaN/Inf values that converting `what` from `from` to `to` made.
@@ -321,15 +295,15 @@ void check_aov_header(const CompJob& job, const io::AovHeader& header, const std
   }
 }
 
-FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame,
-                      RunConsistency& consistency) {
+// The AOV images of a frame's water: its trail history, oldest first, then the frame itself
+// (with wetness, and the motion and id channels the job needs).
+std::vector<io::AovImage> read_frame_aovs(const CompJob& job, const CompPlan& plan,
+                                          const core::FramePattern& aov, int frame) {
   static const std::vector<field::AovChannel> kShadeChannels = {
       field::AovChannel::Mask, field::AovChannel::Thickness, field::AovChannel::NormalX,
       field::AovChannel::NormalY, field::AovChannel::NormalZ};
-  const std::vector<int> history = trail_frames(frame, job.trails, plan.aov_frames);
   std::vector<io::AovImage> aovs;
-  aovs.reserve(history.size());
-  for (int h : history) {
+  for (int h : trail_frames(frame, job.trails, plan.aov_frames)) {
     std::vector<field::AovChannel> channels = kShadeChannels;
     if (h == frame) channels.push_back(field::AovChannel::Wetness);
     if (h == frame && needs_motion(job)) {
@@ -337,8 +311,42 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
                                        field::AovChannel::BackwardU, field::AovChannel::BackwardV});
     }
     if (h == frame && job.layers.cryptomatte) channels.push_back(field::AovChannel::DropId);
-    aovs.push_back(io::read_aov_exr(setup.aov.expand(h), channels));
-    consistency.check_aov(aovs.back().header, setup.aov.expand(h));
+    aovs.push_back(io::read_aov_exr(aov.expand(h), channels));
+  }
+  return aovs;
+}
+
+// The AOVs of each frame, read beside other work (OpenEXR inflates them on its own threads): the
+// first frame's beside the set-up and the first plate, the next frame's while this one is shaded
+// and written. A pending read is waited for by its future's destructor on every way out.
+class AovPrefetch {
+ public:
+  AovPrefetch(const CompJob& job, const CompPlan& plan)
+      : job_(job), plan_(plan), aov_(core::FramePattern::parse(job.aov)) {}
+  /// Starts reading the AOVs of frames[index] (nothing past the last frame).
+  void start(std::size_t index) {
+    if (index < plan_.frames.size()) {
+      pending_ = std::async(std::launch::async, [this, frame = plan_.frames[index]] {
+        return read_frame_aovs(job_, plan_, aov_, frame);
+      });
+    }
+  }
+  /// The AOVs started last.
+  std::vector<io::AovImage> take() { return pending_.get(); }
+
+ private:
+  const CompJob& job_;
+  const CompPlan& plan_;
+  core::FramePattern aov_;
+  std::future<std::vector<io::AovImage>> pending_;
+};
+
+// The water of `frame` from its AOVs (read_frame_aovs), checked against the run so far.
+FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& setup, int frame,
+                      std::vector<io::AovImage> aovs, RunConsistency& consistency) {
+  const std::vector<int> history = trail_frames(frame, job.trails, plan.aov_frames);
+  for (std::size_t i = 0; i < aovs.size(); ++i) {
+    consistency.check_aov(aovs[i].header, setup.aov.expand(history[i]));
   }
   FrameWater water;
   water.header = aovs.back().header;
@@ -349,7 +357,7 @@ FrameWater read_water(const CompJob& job, const CompPlan& plan, const JobSetup& 
   for (std::size_t i = 0; i + 1 < aovs.size(); ++i) earlier.push_back(&aovs[i].frame);
   water.field = blend_water(std::move(aovs.back().frame), earlier, job.trails,
                             water.header.pane_width_m, water.header.pane_height_m);
-  water.frames = static_cast<int>(history.size());
+  water.frames = static_cast<int>(aovs.size());
   return water;
 }
 
@@ -369,7 +377,7 @@ GlassSpec glass_of(const io::AovHeader& header) {
 class FrameOptics {
  public:
   FrameOptics(const CompJob& job, const CompPlan& plan, int frame, const io::Plate& plate,
-              const FrameWater& water, const openvdb::FloatGrid::Ptr& droplets)
+              const FrameWater& water, const FrameDroplets& droplets)
       : glass_(glass_of(water.header)),
         width_(static_cast<int>(plate.display_window.width())),
         height_(plan.corner_pin ? pane_filled_height(width_, glass_)
@@ -390,8 +398,10 @@ class FrameOptics {
     }
     const OpticsContext context{geometry_, water.field, settings};
     if (job.mode == CompMode::Raytrace) {
-      const double face = glass_.side == sim::DropsSide::Far ? -glass_.thickness_m : 0.0;
-      mesh_ = std::make_shared<DropletMesh>(*droplets, face);
+      const double face = drops_face_z(water.header);
+      mesh_ = droplets.mesh && droplets.face_z == face
+                  ? droplets.mesh
+                  : std::make_shared<DropletMesh>(*droplets.grid, face);
       drop_optics_ = std::make_unique<RaytraceOptics>(context, mesh_, job.max_bounces);
     } else {
       drop_optics_ = make_drop_optics(job.mode, context);
@@ -421,12 +431,6 @@ class FrameOptics {
   std::unique_ptr<DropOptics> drop_optics_;
   std::unique_ptr<PinnedOptics> pinned_;
 };
-
-// Whether the job writes layers that are data (coordinates, vectors, ids), which a lossy
-// compression would change.
-bool writes_data_layers(const CompJob& job) {
-  return job.layers.stmap || job.layers.motion || job.layers.cryptomatte;
-}
 
 // The output's compression: the job's, else the plate's (when lossless or with no data layers),
 // else -1 (the writer's ZIP).
@@ -493,7 +497,7 @@ void write_frame(const CompJob& job, const JobSetup& setup, const io::Plate& pla
 
 // Renders frames[index]: plate, water, optics, shading, output, each step timed.
 CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const JobSetup& setup,
-                             DropletsPrefetch& droplets, std::size_t index,
+                             DropletsPrefetch& droplets, AovPrefetch& aovs, std::size_t index,
                              RunConsistency& consistency) {
   const int frame = plan.frames[index];
   CompFrameReport report;
@@ -505,22 +509,23 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     const io::Plate plate = read_working_plate(job, setup, frame, report.warnings, holdout);
     consistency.check_plate(plate);
     report.plate_s = seconds_since(clock);
-    const FrameWater water = read_water(job, plan, setup, frame, consistency);
+    const FrameWater water = read_water(job, plan, setup, frame, aovs.take(), consistency);
+    aovs.start(index + 1);
     report.trail_frames = water.frames;
     report.water_s = seconds_since(clock);
-    const openvdb::FloatGrid::Ptr droplet_grid = droplets.take();
-    if (droplet_grid) {
+    const FrameDroplets droplet_set = droplets.take();
+    if (const openvdb::FloatGrid::Ptr& droplet_grid = droplet_set.grid) {
       const auto hash = (*droplet_grid)[io::kAttrConfigHash];
       consistency.check_vdb(hash ? hash->str() : "",
                             core::FramePattern::parse(job.vdb).expand(frame));
     }
-    const FrameOptics optics(job, plan, frame, plate, water, droplet_grid);
-    droplets.start(index + 1);
+    const FrameOptics optics(job, plan, frame, plate, water, droplet_set);
     report.triangles = optics.triangles();
     report.optics_s = seconds_since(clock);
     LookSettings look = setup.look;
     look.focus_m = optics.geometry().camera().focus_m.value_or(job.plate_distance_m);
     look.shutter = job.shutter;
+    look.plate_distance_m = job.plate_distance_m;
     look.motion = water.motion;
     CompResult result = composite_frame(plate, water.field, optics.geometry(), optics.optics(),
                                         look, job.layers, optics.pin());
@@ -538,6 +543,7 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
     report.wet_pixels = result.wet_pixels;
     report.coc_px = result.coc_px;
     report.shade_s = seconds_since(clock);
+    droplets.start(index + 1);
     write_frame(job, setup, plate, holdout, result, crypto ? &*crypto : nullptr, report.output,
                 report.warnings);
     report.write_s = seconds_since(clock);
@@ -547,134 +553,18 @@ CompFrameReport render_frame(const CompJob& job, const CompPlan& plan, const Job
 
 }  // namespace
 
-CompPlan plan_comp_job(const CompJob& job) {
-  if (job.plate.empty()) throw UsageError("--plate is required");
-  if (job.plate_colorspace.empty()) throw UsageError("--plate-colorspace is required");
-  if (job.aov.empty()) throw UsageError("--aov is required");
-  if (job.out.empty()) throw UsageError("--out is required");
-  if (job.mode == CompMode::Raytrace && job.vdb.empty()) {
-    throw UsageError("--mode raytrace needs --vdb (the droplets level sets of the sim)");
-  }
-  if (!job.corner_pin.empty() && job.fit != FitMode::None) {
-    throw UsageError("--corner-pin and --fit both place the pane: give one of them");
-  }
-  if (!job.out_color.display.empty() && job.out_color.view.empty()) {
-    throw UsageError("--display needs --view");
-  }
-  if (job.out_color.display.empty() && !job.out_color.view.empty()) {
-    throw UsageError("--view needs --display");
-  }
-  if (!job.out_color.display.empty() && !job.out_color.colorspace.empty()) {
-    throw UsageError(
-        "--display/--view and --out-colorspace both choose the output's colours: give one");
-  }
-  if (!(job.look.fog >= 0 && job.look.fog <= 1)) {  // NaN too
-    throw UsageError(fmt::format("--fog {}: expected a density from 0 to 1", job.look.fog));
-  }
-  if (!job.compression.empty()) {
-    const int c = io::parse_exr_compression(job.compression, "--compression");
-    if (io::exr_compression_is_lossy(c) && writes_data_layers(job)) {
-      throw UsageError(
-          fmt::format("--compression {} is lossy and would change the data layers (stmap, motion, "
-                      "cryptomatte); "
-                      "use a lossless one (zip, zips, piz, rle, none) with them",
-                      job.compression));
-    }
-  }
-  if (!job.env.empty() && !fs::exists(job.env)) {
-    throw IoError(fmt::format("--env '{}' does not exist", job.env));
-  }
-  const auto plate = core::FramePattern::parse(job.plate);
-  const auto aov = core::FramePattern::parse(job.aov);
-  CompPlan plan;
-  plan.aov_frames = aov.frames_on_disk();
-  if (plate.has_token()) plan.plate_frames = plate.frames_on_disk();
-  plan.frames = job.frames.empty() ? plan.aov_frames : core::parse_frame_list(job.frames);
-  {
-    std::vector<int> sorted = plan.frames;
-    std::sort(sorted.begin(), sorted.end());
-    const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
-    if (twice != sorted.end()) {
-      throw FrameError(
-          fmt::format("--frames '{}' names frame {} more than once (each frame is "
-                      "rendered once)",
-                      job.frames, *twice));
-    }
-  }
-  if (plan.frames.empty()) {
-    throw FrameError(fmt::format("no AOV frames found for '{}'", job.aov));
-  }
-  core::output_pattern("--out", job.out, plan.frames.size());
-  if (!plate.has_token() && !fs::exists(job.plate)) {
-    throw IoError(fmt::format("plate '{}' does not exist", job.plate));
-  }
-  const bool plate_gaps_ok =
-      io::parse_missing_frames(job.missing_frames) != io::MissingFrames::Error;
-  std::vector<int> bad_plate, bad_aov;
-  for (int f : plan.frames) {
-    if (plate.has_token() && !plate_gaps_ok && !has(plan.plate_frames, f)) bad_plate.push_back(f);
-    if (!has(plan.aov_frames, f)) bad_aov.push_back(f);
-  }
-  if (!bad_plate.empty() || !bad_aov.empty()) {
-    const std::string asked = job.frames.empty() ? "the AOV frames" : "--frames " + job.frames;
-    if (!bad_aov.empty() && bad_plate.empty() && !plan.aov_frames.empty() &&
-        bad_aov.front() > plan.aov_frames.front() && bad_aov.back() < plan.aov_frames.back()) {
-      throw FrameError(
-          fmt::format("AOV frame {} is missing: '{}' does not exist (the AOVs '{}' "
-                      "have frames {})",
-                      bad_aov.front(), aov.expand(bad_aov.front()), job.aov,
-                      core::describe_frames(plan.aov_frames)));
-    }
-    throw FrameError(fmt::format(
-        "frame ranges do not match: the plate '{}' has frames {} and the AOVs '{}' have frames "
-        "{}, but {} asks for {} (missing from the plate: {}; from the AOVs: {})",
-        job.plate, plate.has_token() ? core::describe_frames(plan.plate_frames) : "(a still)",
-        job.aov, core::describe_frames(plan.aov_frames), asked, core::describe_frames(plan.frames),
-        core::describe_frames(bad_plate), core::describe_frames(bad_aov)));
-  }
-  if (!job.holdout.empty()) {
-    const auto holdout = core::FramePattern::parse(job.holdout);
-    for (int f : plan.frames) {
-      const std::string h = holdout.expand(f);
-      if (!fs::exists(h)) {
-        throw FrameError(fmt::format("holdout frame {} is missing: '{}' does not exist", f, h));
-      }
-    }
-  }
-  if (!job.corner_pin.empty()) {
-    plan.corner_pin = std::make_shared<const CornerPinTrack>(CornerPinTrack::read(job.corner_pin));
-    for (int f : plan.frames) plan.corner_pin->corners(f);  // every frame pinned
-  }
-  for (int f : plan.frames) {
-    for (int h : trail_frames(f, job.trails, plan.aov_frames)) {
-      if (!has(plan.aov_frames, h)) {
-        throw FrameError(
-            fmt::format("AOV frame {} (for the trails of frame {}) is missing: '{}' "
-                        "does not exist (the AOVs have frames {})",
-                        h, f, aov.expand(h), core::describe_frames(plan.aov_frames)));
-      }
-    }
-    if (job.mode == CompMode::Raytrace) {
-      const std::string v = core::FramePattern::parse(job.vdb).expand(f);
-      if (!fs::exists(v)) {
-        throw FrameError(fmt::format("VDB frame {} is missing: '{}' does not exist", f, v));
-      }
-    }
-  }
-  check_comp_outputs(job, plan);
-  return plan;
-}
-
 std::vector<CompFrameReport> run_comp_job(
     const CompJob& job, const std::function<void(const CompFrameReport&)>& on_frame) {
   const CompPlan plan = plan_comp_job(job);
   DropletsPrefetch droplets(job, plan);
   droplets.start(0);
+  AovPrefetch aovs(job, plan);
+  aovs.start(0);
   const JobSetup setup(job, plan);
   std::vector<CompFrameReport> reports;
   RunConsistency consistency;
   for (std::size_t index = 0; index < plan.frames.size(); ++index) {
-    reports.push_back(render_frame(job, plan, setup, droplets, index, consistency));
+    reports.push_back(render_frame(job, plan, setup, droplets, aovs, index, consistency));
     if (on_frame) on_frame(reports.back());
   }
   return reports;
