@@ -5,7 +5,8 @@ find_program(RIVULET_BLENDER blender)
 # python3 there gives Blender a Python without Debian's numpy. The tests see only `rivulet` and
 # the system's folders.
 set(rivulet_blender_path "/usr/local/bin:/usr/bin:/bin")
-# Blender's compositor reads every layer of a comp EXR (comp_layers_test.py): the CLI's, so it
+# Blender's compositor reads every layer of a comp EXR, pixel for pixel as oiiotool does, and its
+# Cryptomatte node picks a drop (comp_layers_test.py): the CLI's, so it
 # runs whether or not the plugins are built.
 if(RIVULET_BLENDER)
   add_test(NAME plugins.blender.comp_layers
