@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "shell_run.h"
+#include "tool_output.h"
 
 namespace rivulet::test {
 namespace {
@@ -108,10 +109,10 @@ TEST(CompCryptomatte, ExrheaderAndOiiotoolReadTheLayer) {
           "oiiotool o.0001.exr --ch CryptoDrops00.G,CryptoDrops01.G --chsum --printstats\n",
       dir.path());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* c : {"CryptoDrops00.R", "CryptoDrops00.G", "CryptoDrops00.B", "CryptoDrops00.A",
-                        "CryptoDrops01.R", "CryptoDrops01.A"}) {
-    EXPECT_THAT(r.output, HasSubstr(std::string(c) + ", 32-bit floating-point")) << c;
-  }
+  expect_exr_channels(r.output,
+                      {"CryptoDrops00.R", "CryptoDrops00.G", "CryptoDrops00.B", "CryptoDrops00.A",
+                       "CryptoDrops01.R", "CryptoDrops01.A"},
+                      "32-bit floating-point");
   EXPECT_THAT(r.output, HasSubstr("R, 16-bit floating-point"));  // the beauty stays half
   EXPECT_THAT(r.output,
               ContainsRegex("cryptomatte/[0-9a-f]{7}/name \\(type string\\): \"CryptoDrops\""));

@@ -1,7 +1,8 @@
 // `rivulet comp` with every --layers option, read back by tools no one here wrote: exrheader
 // for each layer's channels and pixel types, oiiotool --ch/--printstats for their values
 // against independent figures (the identity STMap away from the water, the drop's velocity from
-// `rivulet sim --points` as its motion in plate pixels, coverages in 0..1). docs/comp.md "Output".
+// `rivulet sim --points` as its motion in plate pixels, coverages in 0..1), and no NaN/Inf in
+// any of them when the plate's colour conversion makes some (docs/comp.md "Output", docs/color.md).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "shell_run.h"
+#include "tool_output.h"
 
 namespace rivulet::test {
 namespace {
@@ -37,21 +39,6 @@ const char* const kScene =
 constexpr double kPixelsPerMetre = 128 / 0.1;
 constexpr double kFps = 24;
 
-// The values after `label` ("Min", "Max", "Avg") on the first oiiotool --printstats line after
-// `marker` in `output`.
-std::vector<double> stats(const std::string& output, const std::string& marker,
-                          const std::string& label) {
-  const auto from = output.find(marker);
-  const auto at = output.find("Stats " + label + ":", from == std::string::npos ? 0 : from);
-  std::vector<double> values;
-  if (from == std::string::npos || at == std::string::npos) return values;
-  std::istringstream line(
-      output.substr(at + label.size() + 7, output.find('\n', at) - (at + label.size() + 7)));
-  double v = 0;
-  while (line >> v) values.push_back(v);
-  return values;
-}
-
 // Velocity (m/s) of the drop with `id` in a `rivulet sim --points` CSV
 // (id,x_m,y_m,vx_m_s,vy_m_s,volume_ul,moving).
 std::pair<double, double> velocity_of(const std::string& csv, int id) {
@@ -66,6 +53,11 @@ std::pair<double, double> velocity_of(const std::string& csv, int id) {
     }
   }
   return {std::nan(""), std::nan("")};
+}
+
+// A whole number as the comp's warnings print it.
+std::string fmt_count(double count) {
+  return std::to_string(static_cast<long>(std::llround(count)));
 }
 
 TEST(CompLayers, ExrheaderAndOiiotoolReadEveryLayer) {
@@ -84,23 +76,24 @@ TEST(CompLayers, ExrheaderAndOiiotoolReadEveryLayer) {
       dir.path());
   ASSERT_EQ(r.status, 0) << r.output;
   // Channels and pixel types: the beauty and colour layers half, data layers float.
-  for (const char* c : {"R", "G", "B", "drops.R", "drops.G", "drops.B", "drops.A", "trails.R",
-                        "trails.G", "trails.B", "trails.A"}) {
-    EXPECT_THAT(r.output, HasSubstr(std::string("\n    ") + c + ", 16-bit floating-point")) << c;
-  }
-  for (const char* c : {"stmap.R", "stmap.G", "stmap.B", "forward.u", "forward.v", "forward.A",
-                        "backward.u", "backward.v", "backward.A", "CryptoDrops00.R",
-                        "CryptoDrops00.G", "CryptoDrops00.B", "CryptoDrops00.A", "CryptoDrops01.R",
-                        "CryptoDrops01.G", "CryptoDrops01.B", "CryptoDrops01.A"}) {
-    EXPECT_THAT(r.output, HasSubstr(std::string("\n    ") + c + ", 32-bit floating-point")) << c;
-  }
+  expect_exr_channels(r.output,
+                      {"R", "G", "B", "drops.R", "drops.G", "drops.B", "drops.A", "trails.R",
+                       "trails.G", "trails.B", "trails.A"},
+                      "16-bit floating-point");
+  expect_exr_channels(r.output,
+                      {"stmap.R", "stmap.G", "stmap.B", "forward.u", "forward.v", "forward.A",
+                       "backward.u", "backward.v", "backward.A", "CryptoDrops00.R",
+                       "CryptoDrops00.G", "CryptoDrops00.B", "CryptoDrops00.A", "CryptoDrops01.R",
+                       "CryptoDrops01.G", "CryptoDrops01.B", "CryptoDrops01.A"},
+                      "32-bit floating-point");
   EXPECT_THAT(r.output, HasSubstr("cryptomatte/b77259b/name (type string): \"CryptoDrops\""));
   EXPECT_THAT(r.output, HasSubstr("\"drop 1\":"));
 
   // Coverages in 0..1, a fully covered drop centre; the STMap points into the image here (no
   // total internal reflection on this pane), its third channel 0; one coverage for all layers.
-  const auto min = stats(r.output, "== all", "Min"), max = stats(r.output, "== all", "Max"),
-             avg = stats(r.output, "== all", "Avg");
+  const auto min = oiiotool_stats(r.output, "== all", "Min"),
+             max = oiiotool_stats(r.output, "== all", "Max"),
+             avg = oiiotool_stats(r.output, "== all", "Avg");
   ASSERT_EQ(min.size(), 9u) << r.output;
   ASSERT_EQ(max.size(), 9u) << r.output;
   for (std::size_t c : {0u, 1u, 5u, 6u, 7u}) {
@@ -119,14 +112,15 @@ TEST(CompLayers, ExrheaderAndOiiotoolReadEveryLayer) {
   EXPECT_NEAR(avg[6], avg[7], 1e-6);  // = backward.A (one drop: one rank)
   EXPECT_NEAR(avg[0], avg[7], 1e-3);  // = drops.A, to half precision
   // Premultiplied: drops' A - RGB >= 0 everywhere (the plate is in 0..1).
-  const auto premultiplied = stats(r.output, "== premultiplied", "Min");
+  const auto premultiplied = oiiotool_stats(r.output, "== premultiplied", "Min");
   ASSERT_EQ(premultiplied.size(), 3u) << r.output;
   for (double v : premultiplied) EXPECT_GE(v, -1e-3);
 
   // Away from the water (bottom-left 32 x 28 pixels, rows 100-127), the identity map: s = (x +
   // 0.5) / 128 over x = 0..31, t = 1 - (y + 0.5) / 128 over y = 100..127; no drop, no trail.
-  const auto cmin = stats(r.output, "== corner", "Min"), cmax = stats(r.output, "== corner", "Max"),
-             cavg = stats(r.output, "== corner", "Avg");
+  const auto cmin = oiiotool_stats(r.output, "== corner", "Min"),
+             cmax = oiiotool_stats(r.output, "== corner", "Max"),
+             cavg = oiiotool_stats(r.output, "== corner", "Avg");
   ASSERT_EQ(cavg.size(), 4u) << r.output;
   EXPECT_NEAR(cavg[0], 16.0 / 128, 1e-6);
   EXPECT_NEAR(cavg[1], 1 - 114.0 / 128, 1e-6);
@@ -143,7 +137,8 @@ TEST(CompLayers, ExrheaderAndOiiotoolReadEveryLayer) {
   const double u_px = vx / kFps * kPixelsPerMetre, v_px = vy / kFps * kPixelsPerMetre;
   ASSERT_GT(u_px, 1.0) << r.output;
   ASSERT_LT(v_px, -5.0) << r.output;
-  const auto mmin = stats(r.output, "== motion", "Min"), mmax = stats(r.output, "== motion", "Max");
+  const auto mmin = oiiotool_stats(r.output, "== motion", "Min"),
+             mmax = oiiotool_stats(r.output, "== motion", "Max");
   ASSERT_EQ(mmin.size(), 4u) << r.output;
   const double tolerance = 0.005 * std::hypot(u_px, v_px);  // the AOVs' half floats
   EXPECT_NEAR(mmax[0], u_px, tolerance);
@@ -152,6 +147,51 @@ TEST(CompLayers, ExrheaderAndOiiotoolReadEveryLayer) {
   EXPECT_NEAR(mmax[3], -v_px, tolerance);
   EXPECT_EQ(mmin[0], 0.0);
   EXPECT_EQ(mmax[1], 0.0);
+}
+
+// An ACEScg plate labelled "ARRI LogC3 (EI800)": its 10.0 squares decode past float's range, and
+// the matrix to ACEScg makes NaN of the infinities. The comp says so on stderr, with the count
+// oiiotool finds doing the same conversion on the same config and the two spaces, puts the
+// warning in --json, exits 0, and writes no NaN/Inf into any channel of any layer.
+TEST(CompLayers, NanAndInfFromTheConversionAreCountedAndKeptOut) {
+  const TempDir dir("comp-nonfinite");
+  const std::string config = std::string(RIVULET_SOURCE_DIR) + "/config/ocio/config.ocio";
+  const std::string logc = "'ARRI LogC3 (EI800)'";
+  const ShellResult r =
+      run_shell(std::string(kScene) +
+                    "oiiotool --pattern checker:width=32:height=32:color1=10,10,10,1:"
+                    "color2=0.18,0.18,0.18,1 128x128 4 -d half -o logc.0002.exr\n"
+                    "echo '== oiiotool'; oiiotool --colorconfig '" +
+                    config + "' logc.0002.exr --colorconvert " + logc +
+                    " ACEScg --printstats\n"
+                    "echo '== comp'; rivulet comp --plate logc.####.exr --plate-colorspace " +
+                    logc +
+                    " --aov a.####.exr --out n.####.exr --frames 2 "
+                    "--layers drops,trails,stmap,motion,cryptomatte --json n.json 2> err.txt\n"
+                    "cat err.txt; echo '== out'; oiiotool n.0002.exr --printstats\n",
+                dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto nan = oiiotool_stats(r.output, "== oiiotool", "NanCount");
+  const auto inf = oiiotool_stats(r.output, "== oiiotool", "InfCount");
+  ASSERT_EQ(nan.size(), 4u) << r.output;
+  ASSERT_EQ(inf.size(), 4u) << r.output;
+  double count = 0;
+  for (std::size_t c = 0; c < 4; ++c) count += nan[c] + inf[c];
+  ASSERT_GT(count, 0) << r.output;
+  const std::string warning = fmt_count(count);
+  const std::string err = read_text(dir.path() / "err.txt");
+  EXPECT_THAT(err, HasSubstr("rivulet WARNING: frame 2: converting plate 'logc.0002.exr' from "
+                             "'ARRI LogC3 (EI800)' to 'ACEScg' gave " +
+                             warning + " NaN/Inf values"));
+  EXPECT_THAT(read_text(dir.path() / "n.json"), HasSubstr("gave " + warning + " NaN/Inf values"));
+  const auto out_nan = oiiotool_stats(r.output, "== out", "NanCount");
+  const auto out_inf = oiiotool_stats(r.output, "== out", "InfCount");
+  ASSERT_GE(out_nan.size(), 29u) << r.output;  // R G B A and 25 layer channels
+  ASSERT_EQ(out_inf.size(), out_nan.size()) << r.output;
+  for (std::size_t c = 0; c < out_nan.size(); ++c) {
+    EXPECT_EQ(out_nan[c], 0) << c;
+    EXPECT_EQ(out_inf[c], 0) << c;
+  }
 }
 
 }  // namespace

@@ -78,6 +78,41 @@ TEST(ReviewCommand, SequenceWithFramesContactSheetAndBurnIn) {
   EXPECT_THAT(read_text(dir.path() / "s.json"), HasSubstr("\"frames\": [\n    1002,"));
 }
 
+// The burn-in (docs/color.md "Review"): white DejaVu Sans text 1/28 of the frame high (at least
+// 10 px) with a 1-pixel shadow, in the bottom-left corner, the shot and frame above the display /
+// view, drawn on the display-referred image. oiiotool --text drawing the same two lines there on
+// the frame without burn-in gives the burned frame to 8-bit rounding (2 code values at the
+// text's edges); above the text the two frames are equal.
+TEST(ReviewCommand, BurnInIsTheTextAloneOverTheSameFrame) {
+  if (std::system("test -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf") != 0) {
+    GTEST_SKIP() << "no DejaVu font (fonts-dejavu-core)";
+  }
+  TempDir dir("review-burn");
+  // 256 x 128: text 10 px, baselines at 128 - 5 - 12 = 111 and 123, left margin 5.
+  const std::string text = ":x=5:size=10:font=DejaVuSans:color=1,1,1,1:shadow=1";
+  const auto r = run_shell(
+      "oiiotool --pattern fill:left=0.05,0.1,0.2:right=0.5,0.3,0.1 256x128 3 -d half -o "
+      "in.1001.exr\n" +
+          kReview + "--in in.####.exr --frames 1001 --out plain.####.png -q\n" + kReview +
+          "--in in.####.exr --frames 1001 --out burn.####.png --shot sh010 -q\n"
+          "oiiotool plain.1001.png --text" +
+          text + ":y=111 'sh010   frame 1001' --text" + text +
+          ":y=123 'sRGB - Display / ACES 1.0 - SDR Video' -o text.png\n"
+          "echo '== text'; oiiotool burn.1001.png text.png --fail 0.01 --warn 0.01 --diff\n"
+          "echo '== above'; oiiotool burn.1001.png --cut 256x100+0+0 plain.1001.png "
+          "--cut 256x100+0+0 --fail 0 --diff\n"
+          "echo '== burned'; oiiotool burn.1001.png plain.1001.png --diff || true\n",
+      dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto text_at = r.output.find("== text"), above_at = r.output.find("== above"),
+             burned_at = r.output.find("== burned");
+  ASSERT_NE(burned_at, std::string::npos) << r.output;
+  EXPECT_THAT(r.output.substr(text_at, above_at - text_at), HasSubstr("PASS"));
+  EXPECT_THAT(r.output.substr(above_at, burned_at - above_at), HasSubstr("PASS"));
+  // The burn-in changes something (a few thousand pixels of text).
+  EXPECT_THAT(r.output.substr(burned_at), HasSubstr("FAILURE")) << r.output;
+}
+
 TEST(ReviewCommand, UnknownNamesListTheValidOnes) {
   TempDir dir("review-names");
   auto r = run_shell(
