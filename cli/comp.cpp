@@ -5,12 +5,14 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "cli/command.h"
 #include "cli/number_checks.h"
 #include "rivulet/comp/comp_job.h"
+#include "rivulet/comp/layer_names.h"
 #include "rivulet/core/error.h"
 #include "rivulet/core/progress.h"
 
@@ -55,26 +57,11 @@ std::array<float, 3> parse_rgb(const std::string& text, const char* option) {
 }
 
 comp::LayerSet parse_layers(const std::string& text) {
-  comp::LayerSet layers;
+  std::vector<std::string> names;
   std::istringstream in(text);
   std::string name;
-  while (std::getline(in, name, ',')) {
-    if (name == "drops") {
-      layers.drops = true;
-    } else if (name == "trails") {
-      layers.trails = true;
-    } else if (name == "stmap") {
-      layers.stmap = true;
-    } else if (name == "motion") {
-      layers.motion = true;
-    } else if (name == "cryptomatte") {
-      layers.cryptomatte = true;
-    } else if (!name.empty()) {
-      throw UsageError(fmt::format(
-          "--layers: unknown layer '{}' (valid: drops, trails, stmap, motion, cryptomatte)", name));
-    }
-  }
-  return layers;
+  while (std::getline(in, name, ',')) names.push_back(name);
+  return comp::parse_layer_names(names, "--layers");
 }
 
 void run(CompCliOptions& o, const CommonOptions& common) {

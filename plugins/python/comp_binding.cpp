@@ -14,6 +14,7 @@
 #include "bindings.h"
 #include "long_call.h"
 #include "rivulet/comp/comp_job.h"
+#include "rivulet/comp/layer_names.h"
 #include "rivulet/core/error.h"
 
 namespace py = pybind11;
@@ -32,23 +33,6 @@ void check_range(const char* name, double value, double lo, double hi) {
 void check_positive(const char* name, const OptDouble& value) {
   if (value && !(*value > 0))
     throw UsageError(fmt::format("{} = {} must be a positive number", name, *value));
-}
-
-comp::LayerSet layers_of(const std::vector<std::string>& names) {
-  comp::LayerSet layers;
-  for (const std::string& name : names) {
-    if (name == "drops") {
-      layers.drops = true;
-    } else if (name == "trails") {
-      layers.trails = true;
-    } else if (name == "stmap") {
-      layers.stmap = true;
-    } else {
-      throw UsageError(
-          fmt::format("layers: unknown layer '{}' (valid: drops, trails, stmap)", name));
-    }
-  }
-  return layers;
 }
 
 // A frame list: an int, or oiiotool's grammar as text.
@@ -138,7 +122,7 @@ void bind_comp(py::module_& m) {
         job.out_color.display = display;
         job.out_color.view = view;
         job.ocio = ocio;
-        job.layers = layers_of(layers);
+        job.layers = comp::parse_layer_names(layers, "layers");
         job.trails.frames = trails;
         job.trails.alpha = trail_alpha;
         job.focal_mm = focal_mm;
