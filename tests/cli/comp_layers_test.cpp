@@ -34,7 +34,7 @@ const char* const kScene =
     "oiiotool --pattern fill:topleft=0.1,0.2,0.8:topright=0.9,0.2,0.1:bottomleft=0.2,0.9,0.3:"
     "bottomright=0.8,0.8,0.8 128x128 3 -d half -o plate.0002.exr\n"
     "rivulet comp --plate plate.####.exr --plate-colorspace ACEScg --aov a.####.exr "
-    "--out o.####.exr --frames 2 --layers drops,trails,stmap,motion,cryptomatte -q\n";
+    "--out o.####.exr --frames 2 --trails 2 --layers drops,trails,stmap,motion,cryptomatte -q\n";
 
 constexpr double kPixelsPerMetre = 128 / 0.1;
 constexpr double kFps = 24;

@@ -98,7 +98,8 @@ TEST(WaterFilm, AWedgeShiftsAndDarkensThePlateByThePrismFormula) {
   }
   // --film-strength 2 doubles the deviation and the scatter.
   f.look.film_strength = 2;
-  const float* p = f.run().beauty.pixel(200, 100);
+  const CompResult doubled = f.run();
+  const float* p = doubled.beauty.pixel(200, 100);
   const double t2 = 1.0 - 2 * (1.0 - t);
   EXPECT_NEAR(p[0], t2 * (200.5 + 2 * dx) / 400, 2e-5);
   // Beside the film the plate is untouched.
