@@ -203,12 +203,16 @@ TEST_F(VdbTreeCheckTest, MetadataThatEndsEarlyOrHasAValueOfTheWrongSizeIsRefused
 
 TEST_F(VdbTreeCheckTest, TheDamagedFilesTheFuzzTargetFoundAreRefused) {
   // Each read past a buffer inside OpenVDB 10.0 (overrun-*) or had it allocate gigabytes
-  // (memory-*) before these checks.
+  // (memory-*) before these checks; a damaged point grid's buffers (points-*) stopped it on an
+  // assertion or took 11 GB, and are now read in a child process (io/isolated_read.h).
   const fs::path seeds = fs::path(RIVULET_SOURCE_DIR) / "tests" / "fuzz" / "seeds" / "vdb_header";
   int files = 0;
   for (const auto& entry : fs::directory_iterator(seeds)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("overrun-", 0) != 0 && name.rfind("memory-", 0) != 0) continue;
+    if (name.rfind("overrun-", 0) != 0 && name.rfind("memory-", 0) != 0 &&
+        name.rfind("points-", 0) != 0) {
+      continue;
+    }
     SCOPED_TRACE(name);
     ++files;
     const std::string p = entry.path().string();
@@ -221,7 +225,7 @@ TEST_F(VdbTreeCheckTest, TheDamagedFilesTheFuzzTargetFoundAreRefused) {
       EXPECT_THAT(e.what(), HasSubstr("'" + p + "'"));
     }
   }
-  EXPECT_EQ(files, 15);
+  EXPECT_EQ(files, 17);
 }
 
 }  // namespace

@@ -6,10 +6,14 @@
 #include <openvdb/points/PointCount.h>
 #include <openvdb/points/PointDataGrid.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "rivulet/core/error.h"
 #include "rivulet/core/message_text.h"
+#include "rivulet/io/isolated_read.h"
 #include "rivulet/io/vdb_reader.h"
 
 namespace rivulet::io {
@@ -99,12 +103,10 @@ json grid_json(const openvdb::GridBase& grid) {
 
 }  // namespace
 
-nlohmann::json vdb_file_info(const std::string& path) {
-  openvdb::initialize();
-  check_vdb_format_version(path);
-  // The comp's reader first: it checks the layout (names and grid offsets against the file's
-  // size) and every tree's blocks before anything is allocated from the file's numbers.
-  check_vdb_file(path);
+namespace {
+
+// The report, read by openvdb::io::File (after check_vdb_file).
+json read_info(const std::string& path) {
   try {
     openvdb::io::File file(path);
     file.open(/*delayLoad=*/false);
@@ -127,6 +129,38 @@ nlohmann::json vdb_file_info(const std::string& path) {
     throw IoError(
         fmt::format("'{}' is not a readable OpenVDB file: {}", path, core::shortened(e.what())));
   }
+}
+
+// Whether `path` holds a point grid (its grids' metadata, read without their trees).
+bool has_point_grid(const std::string& path) {
+  try {
+    openvdb::io::File file(path);
+    file.open(/*delayLoad=*/false);
+    const openvdb::GridPtrVecPtr grids = file.readAllGridMetadata();
+    for (const auto& grid : *grids) {
+      if (grid && grid->isType<openvdb::points::PointDataGrid>()) return true;
+    }
+  } catch (const std::exception&) {
+    return true;  // let the isolated read say what is wrong
+  }
+  return false;
+}
+
+}  // namespace
+
+nlohmann::json vdb_file_info(const std::string& path) {
+  openvdb::initialize();
+  check_vdb_format_version(path);
+  // The comp's reader first: it checks the layout (names and grid offsets against the file's
+  // size) and every tree's blocks before anything is allocated from the file's numbers.
+  check_vdb_file(path);
+  if (!has_point_grid(path)) return read_info(path);
+  // A point grid's attribute buffers are not checked before OpenVDB reads them: the read runs
+  // in a child, with memory for a file several hundred times the size (a point grid's buffers
+  // are compressed at most that much).
+  const std::size_t limit =
+      std::max<std::size_t>(std::size_t{2} << 30, 256 * std::filesystem::file_size(path));
+  return json::parse(read_isolated(path, limit, [&] { return read_info(path).dump(); }));
 }
 
 }  // namespace rivulet::io

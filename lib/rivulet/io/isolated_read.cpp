@@ -1,0 +1,109 @@
+// A read of an untrusted file in a child process. See isolated_read.h.
+#include "rivulet/io/isolated_read.h"
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <new>
+
+#include <fmt/format.h>
+
+#include "rivulet/core/error.h"
+
+namespace rivulet::io {
+
+namespace {
+
+// The child's answer: a status byte ('+' the result, '!' an error message), then the text.
+void write_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+[[noreturn]] void run_child(int fd, std::size_t memory_limit_bytes,
+                            const std::function<std::string()>& read) {
+  // What the library says about damaged data (an assertion's text) is not the user's message.
+  const int null_fd = ::open("/dev/null", O_WRONLY);
+  if (null_fd >= 0) ::dup2(null_fd, STDERR_FILENO);
+  // RLIMIT_DATA (private writable mappings, Linux 4.7 on), not RLIMIT_AS: a sanitizer build's
+  // shadow memory, mapped before the fork, stays usable.
+  const rlimit limit{memory_limit_bytes, memory_limit_bytes};
+  setrlimit(RLIMIT_DATA, &limit);
+  std::string answer;
+  int code = 0;
+  try {
+    answer = "+" + read();
+  } catch (const Error& e) {
+    answer = "!" + e.message();
+    code = 1;
+  } catch (const std::bad_alloc&) {
+    answer = "";
+    code = 3;
+  } catch (...) {
+    code = 4;
+  }
+  write_all(fd, answer);
+  ::close(fd);
+  ::_exit(code);  // no destructors, atexit handlers or leak checks of the parent's state
+}
+
+}  // namespace
+
+std::string read_isolated(const std::string& path, std::size_t memory_limit_bytes,
+                          const std::function<std::string()>& read) {
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    throw IoError(fmt::format("reading '{}': cannot make a pipe: {}", path, std::strerror(errno)));
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw IoError(
+        fmt::format("reading '{}': cannot start a reader: {}", path, std::strerror(errno)));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    run_child(fds[1], memory_limit_bytes, read);
+  }
+  ::close(fds[1]);
+  std::string answer;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    answer.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !answer.empty() && answer[0] == '+') {
+    return answer.substr(1);
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 1 && !answer.empty() && answer[0] == '!') {
+    throw IoError(answer.substr(1));
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 3) {
+    throw IoError(fmt::format("'{}' is damaged: reading it asks for more than {} MB of memory",
+                              path, memory_limit_bytes >> 20));
+  }
+  if (WIFSIGNALED(status)) {
+    throw IoError(fmt::format("'{}' is damaged: the library reading it stopped with signal {} ({})",
+                              path, WTERMSIG(status), strsignal(WTERMSIG(status))));
+  }
+  throw IoError(fmt::format("'{}' is damaged: its reader failed (status {})", path, status));
+}
+
+}  // namespace rivulet::io
