@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <fstream>
 #include <new>
 
 #include <fmt/format.h>
@@ -30,15 +31,29 @@ void write_all(int fd, const std::string& bytes) {
   }
 }
 
+// The process's data size (VmData in /proc/self/status), in bytes.
+std::size_t data_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmData:", 0) == 0) return std::stoull(line.substr(7)) * 1024;
+  }
+  return 0;
+}
+
 [[noreturn]] void run_child(int fd, std::size_t memory_limit_bytes,
                             const std::function<std::string()>& read) {
   // What the library says about damaged data (an assertion's text) is not the user's message.
   const int null_fd = ::open("/dev/null", O_WRONLY);
   if (null_fd >= 0) ::dup2(null_fd, STDERR_FILENO);
-  // RLIMIT_DATA (private writable mappings, Linux 4.7 on), not RLIMIT_AS: a sanitizer build's
-  // shadow memory, mapped before the fork, stays usable.
-  const rlimit limit{memory_limit_bytes, memory_limit_bytes};
+  // RLIMIT_DATA (private writable mappings, Linux 4.7 on) above what the process already has
+  // (a sanitizer build has reserved terabytes of shadow and allocator space before the fork).
+  const std::size_t limit_bytes = data_bytes() + memory_limit_bytes;
+  const rlimit limit{limit_bytes, limit_bytes};
   setrlimit(RLIMIT_DATA, &limit);
+  // A library's fatal signal ends the child as that signal (not through handlers the parent
+  // installed, such as a fuzzer's).
+  for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) std::signal(sig, SIG_DFL);
   std::string answer;
   int code = 0;
   try {
