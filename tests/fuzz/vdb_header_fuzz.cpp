@@ -10,7 +10,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = rivulet::fuzz::write_input_file(data, size, ".vdb");
   try {
-    rivulet::io::vdb_file_info(path);
+    // A file with a point grid is read in a child process: 256 MB keeps a damaged one's
+    // runaway allocations short under the sanitizers.
+    rivulet::io::vdb_file_info(path, std::size_t{256} << 20);
   } catch (const rivulet::Error&) {
   }
   return 0;

@@ -16,6 +16,9 @@
 
 #include "rivulet/core/error.h"
 
+// Present only in sanitizer builds (weak: null otherwise).
+extern "C" void __sanitizer_set_death_callback(void (*callback)()) __attribute__((weak));
+
 namespace rivulet::io {
 
 namespace {
@@ -54,6 +57,9 @@ std::size_t data_bytes() {
   // A library's fatal signal ends the child as that signal (not through handlers the parent
   // installed, such as a fuzzer's).
   for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) std::signal(sig, SIG_DFL);
+  // Nor through a sanitizer's death callback (a fuzzer's, which would save the parent's input
+  // as a crash of its own).
+  if (__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback(nullptr);
   std::string answer;
   int code = 0;
   try {

@@ -148,7 +148,7 @@ bool has_point_grid(const std::string& path) {
 
 }  // namespace
 
-nlohmann::json vdb_file_info(const std::string& path) {
+nlohmann::json vdb_file_info(const std::string& path, std::size_t point_memory_bytes) {
   openvdb::initialize();
   check_vdb_format_version(path);
   // The comp's reader first: it checks the layout (names and grid offsets against the file's
@@ -159,7 +159,9 @@ nlohmann::json vdb_file_info(const std::string& path) {
   // in a child, with memory for a file several hundred times the size (a point grid's buffers
   // are compressed at most that much).
   const std::size_t limit =
-      std::max<std::size_t>(std::size_t{2} << 30, 256 * std::filesystem::file_size(path));
+      point_memory_bytes > 0
+          ? point_memory_bytes
+          : std::max<std::size_t>(std::size_t{2} << 30, 256 * std::filesystem::file_size(path));
   return json::parse(read_isolated(path, limit, [&] { return read_info(path).dump(); }));
 }
 

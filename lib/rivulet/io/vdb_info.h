@@ -4,6 +4,7 @@
 /// metadata (point grids also give their point count and attributes). Read with openvdb::io.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,9 @@ namespace rivulet::io {
 /// "grids": [{"name", "valueType", "class", "voxelSize": [x,y,z], "activeVoxels",
 /// "indexBBox": {"min", "max"}, "worldBBox": {"min", "max"}, "metadata": {...},
 /// "points" (point grids only), "attributes" (point grids only)}]}.
-/// Throws IoError naming `path` when it is missing, not a VDB, or damaged.
-nlohmann::json vdb_file_info(const std::string& path);
+/// Throws IoError naming `path` when it is missing, not a VDB, or damaged. A file with a point
+/// grid is read in a child process (isolated_read.h) whose heap may grow by `point_memory_bytes`
+/// (0: max(2 GB, 256 times the file)).
+nlohmann::json vdb_file_info(const std::string& path, std::size_t point_memory_bytes = 0);
 
 }  // namespace rivulet::io
