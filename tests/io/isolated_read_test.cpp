@@ -42,6 +42,12 @@ TEST(IsolatedRead, AChildThatAbortsIsNamedAndTheCallerGoesOn) {
 }
 
 TEST(IsolatedRead, AChildOverItsMemoryLimitIsNamed) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizer's allocator ends the child itself when its mapping is refused.
+  const std::string expected = "'d.vdb' is damaged: its reader failed";
+#else
+  const std::string expected = "'d.vdb' is damaged: reading it asks for more than 512 MB of memory";
+#endif
   const std::size_t limit = std::size_t{512} << 20;
   EXPECT_THAT(failure(
                   [] {
@@ -49,7 +55,7 @@ TEST(IsolatedRead, AChildOverItsMemoryLimitIsNamed) {
                     return std::string(1, v.back());
                   },
                   limit),
-              HasSubstr("'d.vdb' is damaged: reading it asks for more than 512 MB of memory"));
+              HasSubstr(expected));
 }
 
 }  // namespace
