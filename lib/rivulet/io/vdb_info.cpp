@@ -131,21 +131,6 @@ json read_info(const std::string& path) {
   }
 }
 
-// Whether `path` holds a point grid (its grids' metadata, read without their trees).
-bool has_point_grid(const std::string& path) {
-  try {
-    openvdb::io::File file(path);
-    file.open(/*delayLoad=*/false);
-    const openvdb::GridPtrVecPtr grids = file.readAllGridMetadata();
-    for (const auto& grid : *grids) {
-      if (grid && grid->isType<openvdb::points::PointDataGrid>()) return true;
-    }
-  } catch (const std::exception&) {
-    return true;  // let the isolated read say what is wrong
-  }
-  return false;
-}
-
 }  // namespace
 
 nlohmann::json vdb_file_info(const std::string& path, std::size_t point_memory_bytes) {
@@ -153,8 +138,7 @@ nlohmann::json vdb_file_info(const std::string& path, std::size_t point_memory_b
   check_vdb_format_version(path);
   // The comp's reader first: it checks the layout (names and grid offsets against the file's
   // size) and every tree's blocks before anything is allocated from the file's numbers.
-  check_vdb_file(path);
-  if (!has_point_grid(path)) return read_info(path);
+  if (!check_vdb_file(path)) return read_info(path);
   // A point grid's attribute buffers are not checked before OpenVDB reads them: the read runs
   // in a child, with memory for a file several hundred times the size (a point grid's buffers
   // are compressed at most that much).

@@ -333,6 +333,7 @@ class MemoryArchive : public openvdb::io::Archive {
       const VdbTreeSpan span{end, offsets ? gd.getBlockPos() : -1, offsets ? gd.getEndPos() : -1};
       const VdbTreeFormat format{fileVersion(), grid_compression, gd.saveFloatAsHalf(),
                                  grid->baseTree().type()};
+      if (grid->baseTree().type().find("_ptdataidx32_") != std::string::npos) point_grid_ = true;
       end = check_vdb_tree(data_, static_cast<std::size_t>(size_), span, format, path_,
                            gd.gridName());
     }
@@ -369,6 +370,9 @@ class MemoryArchive : public openvdb::io::Archive {
   const char* data_;
   std::int64_t size_;
   const std::string& path_;
+
+ public:
+  bool point_grid_ = false;  // a point grid's tree was checked (its buffers cannot be)
 };
 
 // A file written as a stream (openvdb::io::Stream) has no grid offsets to check, and an instanced
@@ -401,7 +405,7 @@ namespace {
 // The grid `name` of `path`, every tree checked with `check_all`; null when `name` is empty and
 // the file has been checked.
 openvdb::GridBase::Ptr read_checked(const std::string& path, const std::string& name,
-                                    bool check_all) {
+                                    bool check_all, bool* point_grid = nullptr) {
   openvdb::initialize();
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw IoError(fmt::format("cannot open VDB '{}'", path));
@@ -424,6 +428,7 @@ openvdb::GridBase::Ptr read_checked(const std::string& path, const std::string& 
       } catch (const IoError& e) {
         if (e.message().find("has no grid") == std::string::npos) throw;
       }
+      if (point_grid) *point_grid = archive.point_grid_;
       return nullptr;
     }
     if (auto grid = archive.read(is, name, check_all)) return grid;
@@ -445,8 +450,10 @@ openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string&
   return read_checked(path, name, /*check_all=*/false);
 }
 
-void check_vdb_file(const std::string& path) {
-  read_checked(path, "", /*check_all=*/true);
+bool check_vdb_file(const std::string& path) {
+  bool point_grid = false;
+  read_checked(path, "", /*check_all=*/true, &point_grid);
+  return point_grid;
 }
 
 }  // namespace rivulet::io

@@ -31,7 +31,8 @@ void check_vdb_format_version(const std::string& path);
 openvdb::GridBase::Ptr read_vdb_grid(const std::string& path, const std::string& name);
 
 /// Checks the whole file as read_vdb_grid checks one grid: its layout and every grid's tree.
-/// Throws IoError naming what is wrong; returns when openvdb::io::File may read it.
-void check_vdb_file(const std::string& path);
+/// Throws IoError naming what is wrong; returns when openvdb::io::File may read it, true when
+/// the file has a point grid (whose attribute buffers are not checked).
+bool check_vdb_file(const std::string& path);
 
 }  // namespace rivulet::io
