@@ -112,11 +112,13 @@ void SimOutputs::setup_vdb(const std::vector<int>& frames) {
 }
 
 void SimOutputs::write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
-                             int frame) {
+                             const sim::FilmLayer& film, double merge_blend, int frame) {
   if (!any()) return;
   const std::vector<sim::Droplet> on_glass =
       sim::drops_on_pane(drops, context_.pane_width_m, context_.pane_height_m);
-  const field::HeightField height(on_glass, &grid);
+  field::HeightFieldOptions options;
+  options.blend_fraction = merge_blend;
+  const field::HeightField height(on_glass, &film, options);
   const io::AovHeader h = header_of(frame);
   if (vdb_) io::write_vdb(vdb_->expand(frame), height, h, vdb_options_);
   if (!aov_) return;

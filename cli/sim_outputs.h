@@ -70,11 +70,13 @@ class SimOutputs {
   void add_outputs(core::RunFiles& files, const std::vector<int>& frames) const;
 
   bool any() const { return aov_.has_value() || vdb_.has_value(); }
-  /// Writes the outputs of `frame` from the current drops and surface grid.
-  void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid, int frame);
+  /// Writes the outputs of `frame` from the drops, the surface grid (affinity) and the film,
+  /// close drops joined at `merge_blend` (surface.merge_blend).
+  void write_frame(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid& grid,
+                   const sim::FilmLayer& film, double merge_blend, int frame);
   /// Same, from the simulation's current state.
   void write_frame(const sim::Simulation& sim, int frame) {
-    write_frame(sim.drops(), sim.grid(), frame);
+    write_frame(sim.drops(), sim.grid(), sim.film(), sim.params().surface.merge_blend, frame);
   }
   /// The first file written for `frame` (the AOV, else the VDB), or "" when none is.
   std::string frame_path(int frame) const;

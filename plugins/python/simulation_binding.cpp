@@ -181,7 +181,7 @@ class PySimulation {
     py::gil_scoped_release nogil;
     std::lock_guard<std::mutex> lock(mutex_);
     const std::vector<sim::Droplet> drops = on_glass();
-    const field::HeightField height(drops, &sim_->grid());
+    const field::HeightField height(drops, &sim_->film(), field_options());
     io::write_vdb(path, height, header(command_line), options);
   }
 
@@ -226,6 +226,12 @@ class PySimulation {
     return sim::drops_on_pane(sim_->drops(), p.pane.width_m, p.pane.height_m);
   }
 
+  field::HeightFieldOptions field_options() const {
+    field::HeightFieldOptions o;
+    o.blend_fraction = sim_->params().surface.merge_blend;
+    return o;
+  }
+
   field::AovFrame rasterise(const std::optional<std::pair<int, int>>& resolution) const {
     const sim::PaneParams& pane = config_->params.pane;
     int w = kDefaultAovWidth;
@@ -237,7 +243,7 @@ class PySimulation {
       throw UsageError(fmt::format("resolution ({}, {}): expected 1 to {} pixels each way", w, h,
                                    kMaxResolution));
     const std::vector<sim::Droplet> drops = on_glass();
-    const field::HeightField height(drops, &sim_->grid());
+    const field::HeightField height(drops, &sim_->film(), field_options());
     field::AovOptions options;
     options.face = face();
     options.fps = config_->params.time.fps;

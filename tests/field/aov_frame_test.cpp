@@ -31,13 +31,14 @@ class SingleDrop : public ::testing::TestWithParam<sim::DropsSide> {
   const double x0 = 0.010125, y0 = 0.089875;
   std::vector<sim::Droplet> drops = {drop_at(x0, y0, 10.0, 60.0)};
   sim::SurfaceGrid grid{10, 10, 0.1, 0.1};
+  sim::FilmLayer film{0.1, 0.1, 0.01};  // 10 x 10 texels of 10 mm
 
   void SetUp() override {
     drops[0].vx_m_s = 0.012;
     drops[0].vy_m_s = -0.024;
   }
   AovFrame render() const {
-    const HeightField field(drops, &grid);
+    const HeightField field(drops, &film);
     AovOptions o;
     o.face = GetParam();
     o.fps = 24;
@@ -71,11 +72,12 @@ TEST_P(SingleDrop, AppearsTopLeftInEveryAov) {
 }
 
 TEST_P(SingleDrop, ThicknessIntegratesToTheVolumePlusFilm) {
-  for (std::size_t k = 0; k < grid.film_m.size(); ++k) grid.film_m[k] = 2e-6 * (k % 3);
+  for (int k = 0; k < 100; ++k)
+    film.add_at(0.01 * (k % 10) + 0.005, 0.01 * (k / 10) + 0.005, 1e-4 * 2e-6 * (k % 3));
   const AovFrame f = render();
   const double pixel_area = 0.00025 * 0.00025;
   const double water = plane_sum(f, AovChannel::Thickness) * pixel_area;
-  const double expect = 10e-9 + grid.film_volume_m3();
+  const double expect = 10e-9 + film.volume_m3();
   EXPECT_NEAR(water, expect, 0.005 * expect);
 }
 
@@ -94,7 +96,7 @@ TEST_P(SingleDrop, NormalsAreUnitAndPointOutwards) {
     }
   // On the rim the surface is tilted by the contact angle: N.X = sin(60 deg) on the right.
   const sim::Cap cap = sim::cap_from_volume(10e-9, kPi / 3);
-  const HeightField field(drops, &grid);
+  const HeightField field(drops, nullptr);
   AovOptions o;
   o.face = GetParam();
   const RasterSpec fine{1, 1, 2 * (x0 + 0.999 * cap.base_radius_m), 2 * y0};
@@ -163,12 +165,16 @@ TEST(AovFrame, DropIdIsThatOfTheDropMassPicks) {
   EXPECT_GT(wet, 100);
 }
 
-TEST(AovFrame, WetnessAndAffinityComeFromTheGrid) {
+TEST(AovFrame, WetnessFromTheFilmAffinityFromTheGrid) {
   sim::SurfaceGrid grid(2, 2, 0.02, 0.02);
-  grid.film_m = {20e-6, 5e-6, 0.0, 5e-6};  // bottom-left, bottom-right, top-left, top-right
   grid.affinity = {0.1f, 0.2f, 0.3f, 0.4f};
+  sim::FilmLayer film(0.02, 0.02, 0.01);  // 2 x 2 texels of 10 mm
+  const double area = 1e-4;
+  film.add_at(0.005, 0.005, 20e-6 * area);  // bottom-left
+  film.add_at(0.015, 0.005, 5e-6 * area);   // bottom-right
+  film.add_at(0.015, 0.015, 5e-6 * area);   // top-right
   const std::vector<sim::Droplet> none;
-  const HeightField field(none, &grid);
+  const HeightField field(none, &film);
   const RasterSpec raster{4, 4, 0.02, 0.02};
   AovOptions o;
   o.wetness_reference_m = 10e-6;

@@ -87,19 +87,21 @@ TEST(HeightField, CloseDropsJoinFarDropsDoNot) {
 }
 
 TEST(HeightField, FilmIsBilinearAndKeepsItsVolume) {
-  sim::SurfaceGrid grid(4, 3, 0.08, 0.06);
-  for (std::size_t k = 0; k < grid.film_m.size(); ++k) grid.film_m[k] = 1e-6 * (1 + k % 5);
+  sim::FilmLayer film(0.08, 0.06, 0.02);  // 4 x 3 texels of 20 mm
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 4; ++i)
+      film.add_at(0.02 * i + 0.01, 0.02 * j + 0.01, 4e-4 * 1e-6 * (1 + (j * 4 + i) % 5));
   const std::vector<sim::Droplet> none;
-  const HeightField field(none, &grid);
-  // At a cell centre the film is the cell's value (row 0 at the bottom).
-  EXPECT_NEAR(field.water_height_m(0.03, 0.01), grid.film_m[grid.index(1, 0)], 1e-18);
-  EXPECT_NEAR(field.water_height_m(0.05, 0.05), grid.film_m[grid.index(2, 2)], 1e-18);
+  const HeightField field(none, &film);
+  // At a texel centre the film is the texel's value (row 0 at the bottom).
+  EXPECT_NEAR(field.water_height_m(0.03, 0.01), film.at(1, 0), 1e-15);
+  EXPECT_NEAR(field.water_height_m(0.05, 0.05), film.at(2, 2), 1e-15);
+  EXPECT_NEAR(film.at(2, 2), 1e-6 * (1 + 10 % 5), 1e-12);
   // Halfway between two centres, the mean.
-  EXPECT_NEAR(field.water_height_m(0.04, 0.01),
-              0.5 * (grid.film_m[grid.index(1, 0)] + grid.film_m[grid.index(2, 0)]), 1e-18);
+  EXPECT_NEAR(field.water_height_m(0.04, 0.01), 0.5 * (film.at(1, 0) + film.at(2, 0)), 1e-12);
   const double v = integrate([&](double x, double y) { return field.water_height_m(x, y); }, 0, 0,
                              0.08, 0.06, 400);
-  EXPECT_NEAR(v, grid.film_volume_m3(), 1e-3 * grid.film_volume_m3());
+  EXPECT_NEAR(v, film.volume_m3(), 1e-3 * film.volume_m3());
 }
 
 TEST(HeightField, RasterPutsATopLeftDropTopLeft) {

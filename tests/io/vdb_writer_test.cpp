@@ -71,7 +71,6 @@ class VdbWriterTest : public TempDirTest {
     d.contact_angle_rad = kPi / 3;
     return {d};
   }
-  sim::SurfaceGrid grid_ = sim::SurfaceGrid(10, 10, 0.1, 0.1);
 };
 
 TEST_F(VdbWriterTest, GridsAndMetadataAsTheEXR) {
@@ -79,7 +78,7 @@ TEST_F(VdbWriterTest, GridsAndMetadataAsTheEXR) {
   VdbOptions o;
   o.velocity = true;
   o.points = true;
-  write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Far), o);
+  write_vdb(path, one_drop(), header(sim::DropsSide::Far), o);
   // Nothing but the final file is left in the folder.
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
@@ -114,7 +113,7 @@ TEST_F(VdbWriterTest, GridsAndMetadataAsTheEXR) {
 
 TEST_F(VdbWriterTest, VdbPrintShowsTheDropletsLevelSet) {
   const std::string path = (dir / "d.0001.vdb").string();
-  write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Near));
+  write_vdb(path, one_drop(), header(sim::DropsSide::Near));
   const Output out = run_shell("vdb_print -l '" + path + "'");
   ASSERT_EQ(out.status, 0) << out.text;
   EXPECT_NE(out.text.find("droplets"), std::string::npos) << out.text;
@@ -132,7 +131,7 @@ TEST_F(VdbWriterTest, PyopenvdbReadsTheSignedDistanceOnBothFaces) {
   for (const sim::DropsSide face : {sim::DropsSide::Near, sim::DropsSide::Far}) {
     const std::string side = sim::drops_side_name(face);
     const std::string path = (dir / ("d." + side + ".vdb")).string();
-    write_vdb(path, one_drop(), grid_, header(face));
+    write_vdb(path, one_drop(), header(face));
     std::ostringstream cmd;
     cmd.precision(17);
     cmd << "/usr/bin/python3 '" << RIVULET_SOURCE_DIR << "/tests/io/vdb_sdf_check.py' '" << path
@@ -149,7 +148,7 @@ TEST_F(VdbWriterTest, AFullDiskIsAnIoErrorAndLeavesNoFileUnderTheFinalName) {
   disk.fill();
   const std::string path = disk.path("d.0001.vdb");
   try {
-    write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Far));
+    write_vdb(path, one_drop(), header(sim::DropsSide::Far));
     ADD_FAILURE() << "no error";
   } catch (const IoError& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write VDB '" + path + "': No space left on device");
@@ -173,7 +172,7 @@ TEST_F(VdbWriterTest, DropsThatLeftThePaneAreNotInTheVdb) {
   const std::string path = (dir / "d.0001.vdb").string();
   VdbOptions o;
   o.points = true;
-  write_vdb(path, drops, grid_, header(sim::DropsSide::Far), o);
+  write_vdb(path, drops, header(sim::DropsSide::Far), o);
   openvdb::initialize();
   openvdb::io::File file(path);
   file.open();
@@ -191,7 +190,7 @@ TEST_F(VdbWriterTest, DropsThatLeftThePaneAreNotInTheVdb) {
 TEST_F(VdbWriterTest, MissingFolderIsAnIoErrorNamingThePath) {
   const std::string path = (dir / "missing" / "d.0001.vdb").string();
   try {
-    write_vdb(path, one_drop(), grid_, header(sim::DropsSide::Far));
+    write_vdb(path, one_drop(), header(sim::DropsSide::Far));
     FAIL() << "wrote into a missing folder";
   } catch (const IoError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();

@@ -41,8 +41,17 @@ void expect_same(const SimState& a, const SimState& b) {
     EXPECT_EQ(a.drops[i].moving, b.drops[i].moving);
     EXPECT_EQ(a.drops[i].steer_tan, b.drops[i].steer_tan);
     EXPECT_EQ(a.drops[i].steer_travel_m, b.drops[i].steer_travel_m);
+    EXPECT_EQ(a.drops[i].shape.front, b.drops[i].shape.front);
+    EXPECT_EQ(a.drops[i].shape.rear, b.drops[i].shape.rear);
+    EXPECT_EQ(a.drops[i].shape.half_width, b.drops[i].shape.half_width);
+    EXPECT_EQ(a.drops[i].shape.corner_cot, b.drops[i].shape.corner_cot);
+    EXPECT_EQ(a.drops[i].shape.noise, b.drops[i].shape.noise);
+    EXPECT_EQ(a.drops[i].shape.axis_x, b.drops[i].shape.axis_x);
   }
-  EXPECT_EQ(a.film_m, b.film_m);
+  EXPECT_EQ(a.film_cols, b.film_cols);
+  EXPECT_EQ(a.film_rows, b.film_rows);
+  EXPECT_EQ(a.film_tiles, b.film_tiles);
+  EXPECT_EQ(a.film_texels, b.film_texels);
   EXPECT_EQ(a.frame, b.frame);
   EXPECT_EQ(a.next_id, b.next_id);
   EXPECT_EQ(a.budget.emitted_m3, b.budget.emitted_m3);
@@ -126,8 +135,9 @@ TEST(Checkpoint, ACountPastTheFileIsDamageEvenWhereItsSizeWrapsRound) {
   write_checkpoint(path, sim.snapshot(), "h");
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // magic, version, the hash "h" (length and byte), ten numbers: the film's count follows.
-  const std::size_t film_count_at = 8 + 8 + 8 + 1 + 10 * 8;
+  // magic, version, the hash "h" (length and byte), ten numbers, the film's texel columns and
+  // rows: its tile count follows.
+  const std::size_t film_count_at = 8 + 8 + 8 + 1 + 10 * 8 + 2 * 8;
   for (int b = 0; b < 8; ++b) bytes[film_count_at + b] = b == 7 ? '\x20' : '\0';  // 2^61
   std::uint64_t hash = 1469598103934665603ull;  // FNV-1a 64 of all but the checksum
   for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {

@@ -33,16 +33,27 @@ TEST(Evaporation, TenMicronFilmLastsAboutAMinute) {
   SimParams p;
   p.pane = {0.1, 0.1, 90, DropsSide::Far, 0.005};
   p.time = {10, 1, 1, 0};
+  p.surface.film_bead_m = 0;  // thinning, not beading
   Simulation sim(p);
   SimState s = sim.snapshot();
-  std::fill(s.film_m.begin(), s.film_m.end(), 10e-6);
-  s.budget.emitted_m3 = 10e-6 * 0.01;
+  const FilmLayer& film = sim.film();
+  for (int tj = 0; tj < film.tile_rows(); ++tj) {
+    for (int ti = 0; ti < film.tile_cols(); ++ti) {
+      s.film_tiles.push_back(ti);
+      s.film_tiles.push_back(tj);
+      s.film_texels.insert(s.film_texels.end(), FilmLayer::kTileTexels, 10e-6f);
+    }
+  }
   sim.restore(s);
+  const double start_m3 = sim.film().volume_m3();
+  EXPECT_NEAR(start_m3, 1e-7, 1e-12);  // 10 um over 0.1 m x 0.1 m
   sim.advance_to(static_cast<std::int64_t>(lifetime_s * 10 * 0.9));
-  EXPECT_GT(sim.grid().film_volume_m3(), 0);
+  EXPECT_GT(sim.film().volume_m3(), 0);
   sim.advance_to(static_cast<std::int64_t>(lifetime_s * 10 * 1.1));
-  EXPECT_EQ(sim.grid().film_volume_m3(), 0);
-  EXPECT_NEAR(sim.budget().evaporated_m3, 1e-7, 1e-15);
+  EXPECT_EQ(sim.film().volume_m3(), 0);
+  EXPECT_EQ(sim.film().summed_volume_m3(), 0);
+  EXPECT_EQ(sim.film().stored_texels(), 0u);  // dry tiles are let go
+  EXPECT_NEAR(sim.budget().evaporated_m3, start_m3, 1e-18);
 }
 
 }  // namespace

@@ -3,8 +3,12 @@
 // independence.
 #include "rivulet/sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "rivulet/sim/constants.h"
+#include "rivulet/sim/contact_line.h"
 #include "rivulet/sim/rain_catch.h"
 
 #include <gtest/gtest.h>
@@ -24,6 +28,73 @@ void expect_budget(const Simulation& sim) {
   const double held = s.drops_m3 + s.film_m3 + s.budget.evaporated_m3 + s.budget.removed_m3;
   EXPECT_NEAR(held, s.budget.emitted_m3, 1e-12 * s.budget.emitted_m3 + 1e-18)
       << "frame " << s.frame;
+}
+
+// A drop running down a window is longer than wide along its motion, with the steep front ahead
+// (contact_line.h), and the film it leaves is about as wide as it is (issue: "the trail behind a
+// drop is about as wide as the drop"), measured across the texel rows it crossed last.
+TEST(Simulation, ARunningDropIsLongerThanWideAndLeavesATrailAsWideAsItself) {
+  SimParams p = window();
+  p.surface.heterogeneity = 0;
+  p.surface.meander = 0;
+  p.environment.humidity = 1.0;
+  p.drops = {{0.15, 0.28, 30e-9, 0, 0}};
+  Simulation sim(p);
+  sim.advance_to(8);
+  ASSERT_GE(sim.drops().size(), 1u);  // it and the pearls it shed behind it
+  const Droplet& d = *std::max_element(
+      sim.drops().begin(), sim.drops().end(),
+      [](const Droplet& a, const Droplet& b) { return a.volume_m3 < b.volume_m3; });
+  ASSERT_TRUE(d.moving);
+  const Footprint fp(d.shape, d.id);
+  EXPECT_LT(d.shape.axis_y, -0.999);
+  EXPECT_GT(fp.length() / fp.width(), 1.1);
+  EXPECT_LT(d.shape.front, d.shape.rear);
+  const double drop_width_m = sim.base_radius_m(d) * fp.width();
+  const FilmLayer& f = sim.film();
+  const double texel = f.texel_m();
+  const int j_drop = static_cast<int>(d.y_m / texel);
+  const int j_start = static_cast<int>(0.28 / texel);
+  ASSERT_GT(j_start - j_drop, 100);  // it ran more than 5 cm
+  std::vector<double> widths;
+  for (int j = j_drop + 20; j < j_drop + 60; ++j) {
+    int wet = 0;
+    for (int i = 0; i < f.cols(); ++i) wet += f.at(i, j) > 0 ? 1 : 0;
+    widths.push_back(wet * texel);
+  }
+  std::sort(widths.begin(), widths.end());
+  const double trail_m = widths[widths.size() / 2];
+  EXPECT_LE(trail_m, drop_width_m + texel) << "drop " << drop_width_m * 1e3 << " mm";
+  EXPECT_GE(trail_m, 0.8 * drop_width_m) << "drop " << drop_width_m * 1e3 << " mm";
+}
+
+// Two touching drops on a flat pane become one stretched drop that relaxes over a few contact-
+// line times (15 ms here: watched at 240 frames a second) instead of popping round, and stays a
+// little long where the glass pins it.
+TEST(Simulation, MergedDropsRelaxInsteadOfPopping) {
+  SimParams p = window();
+  p.pane.tilt_deg = 0;
+  p.time.fps = 240;
+  p.time.substeps = 8;
+  p.surface.shape_noise = 0;
+  p.surface.heterogeneity = 0;
+  p.environment.humidity = 1.0;
+  const double a =
+      std::cbrt(6 * 5e-9 / (kPi * std::tan(kPi / 12) * (3 + std::pow(std::tan(kPi / 12), 2))));
+  p.drops = {{0.15, 0.15, 5e-9, 0, 0}, {0.15 + 1.98 * a, 0.15, 5e-9, 0, 0}};
+  Simulation sim(p);
+  std::vector<double> aspect;
+  for (int f = 0; f < 40; ++f) {
+    sim.step_frame();
+    ASSERT_EQ(sim.drops().size(), 1u);
+    const Footprint fp(sim.drops()[0].shape, 1);
+    aspect.push_back(fp.length() / fp.width());
+    EXPECT_LT(std::abs(sim.drops()[0].shape.axis_x), 1.0 + 1e-12);
+  }
+  EXPECT_GT(aspect.front(), 1.3);  // still long one frame after touching
+  for (std::size_t k = 1; k < aspect.size(); ++k) EXPECT_LE(aspect[k], aspect[k - 1] + 1e-12);
+  EXPECT_GT(aspect.back(), 1.0);
+  EXPECT_LT(aspect.back(), aspect.front());
 }
 
 TEST(Simulation, HorizontalPaneNeverSlides) {
@@ -51,21 +122,31 @@ std::vector<double> trail(int substeps) {
   p.drops = {{0.0775, 0.28, 20e-9, 0, 0}, {0.2025, 0.25, 14e-9, 0, 0}};
   Simulation sim(p);
   sim.advance_to(24);
-  return sim.grid().film_m;
+  const FilmLayer& f = sim.film();
+  std::vector<double> texels(static_cast<std::size_t>(f.cols()) * f.rows());
+  for (int j = 0; j < f.rows(); ++j)
+    for (int i = 0; i < f.cols(); ++i)
+      texels[static_cast<std::size_t>(j) * f.cols() + i] = f.at(i, j);
+  return texels;
 }
 
+// The film is laid per unit length of path, so halving the substeps changes the trails only as
+// much as it moves the paths: the same water, on nearly the same texels.
 TEST(Simulation, TrailsDoNotChangeWhenSubstepsDouble) {
   const std::vector<double> a = trail(8), b = trail(16);
   ASSERT_EQ(a.size(), b.size());
-  double total = 0;
-  int wet = 0;
+  double total_a = 0, total_b = 0;
+  int wet_a = 0, wet_both = 0, wet_either = 0;
   for (std::size_t c = 0; c < a.size(); ++c) {
-    EXPECT_NEAR(a[c], b[c], 1e-6 * std::max(a[c], 1e-12)) << "cell " << c;
-    total += a[c];
-    wet += a[c] > 0 ? 1 : 0;
+    total_a += a[c];
+    total_b += b[c];
+    wet_a += a[c] > 0 ? 1 : 0;
+    wet_both += a[c] > 0 && b[c] > 0 ? 1 : 0;
+    wet_either += a[c] > 0 || b[c] > 0 ? 1 : 0;
   }
-  EXPECT_GT(wet, 20);  // both drops ran a good way down
-  EXPECT_GT(total, 0);
+  EXPECT_GT(wet_a, 2000);  // both drops ran a good way down (0.5 mm texels)
+  EXPECT_NEAR(total_a, total_b, 0.02 * total_a);
+  EXPECT_GT(static_cast<double>(wet_both) / wet_either, 0.9);
 }
 
 TEST(Simulation, BookkeepingOverALongRainyRun) {
@@ -132,7 +213,8 @@ TEST(Simulation, SameResultWithOneOrTwoThreads) {
     ASSERT_EQ(a.drops[i].x_m, b.drops[i].x_m);
     ASSERT_EQ(a.drops[i].volume_m3, b.drops[i].volume_m3);
   }
-  EXPECT_EQ(a.film_m, b.film_m);
+  EXPECT_EQ(a.film_tiles, b.film_tiles);
+  EXPECT_EQ(a.film_texels, b.film_texels);
   EXPECT_EQ(a.budget.evaporated_m3, b.budget.evaporated_m3);
 }
 

@@ -49,16 +49,13 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
   const bool have_affinity =
       grid && grid->cols > 0 && grid->rows > 0 &&
       grid->affinity.size() == static_cast<std::size_t>(grid->cols) * grid->rows;
-  const sim::SurfaceGrid* film = field.grid();
   const auto& drops = field.drops();
 
-  // Per column (the same for every row): x, film weights along x, affinity column.
+  // Per column (the same for every row): x and the affinity column.
   std::vector<double> xs(width);
-  std::vector<FilmAxis> film_x(film ? width : 0);
   std::vector<int> affinity_col(have_affinity ? width : 0);
   for (int i = 0; i < width; ++i) {
     xs[i] = raster.x_of_col(i);
-    if (film) film_x[i] = film_axis(xs[i], film->cell_width_m(), film->cols);
     if (have_affinity) affinity_col[i] = grid->col_of(xs[i]);
   }
 
@@ -66,8 +63,6 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
       tbb::blocked_range<int>(0, raster.height), [&](const tbb::blocked_range<int>& rows) {
         for (int j = rows.begin(); j != rows.end(); ++j) {
           const double y = raster.y_of_row(j);
-          const FilmAxis film_y =
-              film ? film_axis(y, film->cell_height_m(), film->rows) : FilmAxis{};
           const double* affinity_row =
               have_affinity ? grid->affinity.data() + grid->index(0, grid->row_of(y)) : nullptr;
           const std::size_t base = static_cast<std::size_t>(j) * width;
@@ -78,7 +73,7 @@ void rasterise_aovs(const HeightField& field, const sim::SurfaceGrid* grid,
           };
           for (int i = 0; i < width; ++i) {
             WaterSample s;
-            if (film) sample_film(*film, film_x[i], film_y, s);
+            field.sample_film(xs[i], y, s);
             field.sample_caps(xs[i], y, s);
 
             put(AovChannel::Thickness, i, s.height_m());

@@ -17,6 +17,7 @@
 #include "rivulet/field/height_field.h"
 #include "rivulet/field/raster_spec.h"
 #include "rivulet/sim/drops_side.h"
+#include "rivulet/sim/surface_grid.h"
 
 namespace rivulet::field {
 

@@ -1,5 +1,6 @@
 // The water height field: spherical caps (DESIGN.md "Simulation model") smooth-unioned as the
-// thesis's blobby shader merged drops (17.3), plus the surface grid's film (thesis 8).
+// thesis's blobby shader merged drops (17.3), drawn through each drop's contact line
+// (sim/contact_line.h), plus the fine film (sim/film_layer.h).
 #include "rivulet/field/height_field.h"
 
 #include <algorithm>
@@ -17,6 +18,8 @@ constexpr double kHalfPi = 1.57079632679489661923;
 /// Steepest slope of a cap's extension and of its flank near an overhang (about 84 degrees).
 constexpr double kMaxSlope = 10.0;
 constexpr double kMaxFlankSlope = 1e3;
+/// Angle step (rad) of the outline's derivative along the contact line.
+constexpr double kTurn = 1e-4;
 }  // namespace
 
 CapShape cap_shape(const sim::Droplet& drop, const HeightFieldOptions& options) {
@@ -38,58 +41,34 @@ CapShape cap_shape(const sim::Droplet& drop, const HeightFieldOptions& options) 
     s.slope = kMaxSlope;
   }
   s.blend_m = options.blend_fraction * s.footprint_m * s.slope;
-  s.reach_m = s.footprint_m + (s.rim_height_m + s.blend_m) / s.slope;
+  s.outline = sim::Footprint(drop.shape, drop.id);
+  s.round_reach_m = s.footprint_m + (s.rim_height_m + s.blend_m) / s.slope;
+  s.reach_m = s.round_reach_m * s.outline.max_radius();
   return s;
 }
 
-HeightField::HeightField(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid* grid,
+HeightField::HeightField(const std::vector<sim::Droplet>& drops, const sim::FilmLayer* film,
                          HeightFieldOptions options)
-    : drops_(&drops), grid_(grid), options_(options) {
-  caps_.reserve(drops.size());
+    : drops_(&drops), film_(film && !film->empty() ? film : nullptr), options_(options) {
+  caps_.resize(drops.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, drops.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        caps_[i] = cap_shape(drops[i], options_);
+                    });
   std::vector<Disc> discs;
   discs.reserve(drops.size());
-  for (const sim::Droplet& d : drops) {
-    caps_.push_back(cap_shape(d, options_));
-    discs.push_back({caps_.back().x_m, caps_.back().y_m, caps_.back().reach_m});
-  }
+  for (const CapShape& c : caps_) discs.push_back({c.x_m, c.y_m, c.reach_m});
   index_ = DropIndex(discs);
-  if (grid_ && (grid_->cols <= 0 || grid_->rows <= 0 ||
-                grid_->film_m.size() != static_cast<std::size_t>(grid_->cols) * grid_->rows))
-    grid_ = nullptr;
 }
 
-FilmAxis film_axis(double coord_m, double cell_m, int n) {
-  FilmAxis a;
-  const double u = coord_m / cell_m - 0.5;
-  if (n <= 1 || u <= 0) return a;
-  if (u >= n - 1) {
-    a.k0 = a.k1 = n - 1;
-    return a;
-  }
-  a.k0 = static_cast<int>(u);
-  a.k1 = a.k0 + 1;
-  a.t = u - a.k0;
-  a.dt = 1.0 / cell_m;
-  return a;
-}
-
-void sample_film(const sim::SurfaceGrid& grid, const FilmAxis& ax, const FilmAxis& ay,
-                 WaterSample& s) {
-  const double* f = grid.film_m.data();
-  const std::size_t r0 = static_cast<std::size_t>(ay.k0) * grid.cols;
-  const std::size_t r1 = static_cast<std::size_t>(ay.k1) * grid.cols;
-  const double f00 = f[r0 + ax.k0], f10 = f[r0 + ax.k1], f01 = f[r1 + ax.k0], f11 = f[r1 + ax.k1];
-  const double bottom = f00 + (f10 - f00) * ax.t, top = f01 + (f11 - f01) * ax.t;
-  s.film_m = bottom + (top - bottom) * ay.t;
-  s.film_dx = ((f10 - f00) * (1 - ay.t) + (f11 - f01) * ay.t) * ax.dt;
-  s.film_dy = (top - bottom) * ay.dt;
+void HeightField::sample_film(double x_m, double y_m, WaterSample& s) const {
+  if (film_) s.film_m = film_->sample(x_m, y_m, &s.film_dx, &s.film_dy);
 }
 
 WaterSample HeightField::sample(double x_m, double y_m) const {
   WaterSample s;
-  if (grid_)
-    sample_film(*grid_, film_axis(x_m, grid_->cell_width_m(), grid_->cols),
-                film_axis(y_m, grid_->cell_height_m(), grid_->rows), s);
+  sample_film(x_m, y_m, s);
   sample_caps(x_m, y_m, s);
   return s;
 }
@@ -102,18 +81,32 @@ void HeightField::sample_caps(double x_m, double y_m, WaterSample& s) const {
     const double dx = x_m - c.x_m, dy = y_m - c.y_m;
     const double r2 = dx * dx + dy * dy;
     if (r2 >= c.reach_m * c.reach_m) continue;
-    const double r = std::sqrt(r2);
+    const double r_true = std::sqrt(r2);
+    // along each ray the round cap's profile, scaled to the contact radius there: the round
+    // cap's radius r = r_true / outline radius, and grad r from the outline's angular change
+    double r = r_true, ex = r_true > 0 ? dx / r_true : 0.0, ey = r_true > 0 ? dy / r_true : 0.0;
+    double gxr = ex, gyr = ey;  // grad r
+    if (!c.outline.round() && r_true > 0) {
+      const double rc = c.outline.radius(ex, ey);
+      const double rc2 = c.outline.radius(ex - kTurn * ey, ey + kTurn * ex);
+      const double drc = (rc2 - rc) / kTurn;  // d rc / d psi
+      r = r_true / rc;
+      gxr = (ex + drc / rc * ey) / rc;
+      gyr = (ey - drc / rc * ex) / rc;
+      if (r >= c.round_reach_m) continue;
+    }
+    const double rr2 = r * r;
     double f, dfdr;
     if (r <= c.footprint_m) {
       const double R = c.sphere_radius_m;
-      const double root = std::sqrt(std::max(R * R - r2, 0.0));
-      f = c.height_m - r2 / (R + root);  // z(r) = sqrt(R^2 - r^2) - (R - h), without cancellation
+      const double root = std::sqrt(std::max(R * R - rr2, 0.0));
+      f = c.height_m - rr2 / (R + root);  // z(r) = sqrt(R^2 - r^2) - (R - h), without cancellation
       dfdr = root > r / kMaxFlankSlope ? -r / root : -kMaxFlankSlope;
     } else {
       f = c.rim_height_m - c.slope * (r - c.footprint_m);
       dfdr = -c.slope;
     }
-    const double gx = r > 0 ? dfdr * dx / r : 0.0, gy = r > 0 ? dfdr * dy / r : 0.0;
+    const double gx = dfdr * gxr, gy = dfdr * gyr;
     if (s.drop < 0) {
       s.cap_field_m = f;
       s.cap_dx = gx;

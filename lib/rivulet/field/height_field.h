@@ -10,9 +10,10 @@
 /// polynomial smooth maximum whose blend width is `blend_fraction` of the smaller drop's base
 /// radius (as a height, blend_fraction * a * tan(theta)); the result is clamped at 0. A lone drop
 /// keeps its exact cap; two drops whose rims are closer than about blend_fraction/2 radii are
-/// joined by a bridge of water. Film: the grid's film thickness interpolated bilinearly between
-/// cell centres (clamped to the edge cells), which keeps its integral equal to the grid's film
-/// volume.
+/// joined by a bridge of water. A drop whose contact line is not round (sim/contact_line.h) has
+/// the same profile along every ray from its centre, scaled to the contact radius in that
+/// direction, so its volume is the round cap's. Film: the fine film's thickness interpolated
+/// bilinearly between texel centres (sim/film_layer.h).
 #pragma once
 
 #include <cmath>
@@ -20,13 +21,15 @@
 
 #include "rivulet/field/drop_index.h"
 #include "rivulet/field/raster_spec.h"
+#include "rivulet/sim/contact_line.h"
 #include "rivulet/sim/droplet.h"
-#include "rivulet/sim/surface_grid.h"
+#include "rivulet/sim/film_layer.h"
 
 namespace rivulet::field {
 
 struct HeightFieldOptions {
-  /// Smooth-union blend width as a fraction of the smaller drop's base radius.
+  /// Smooth-union blend width as a fraction of the smaller drop's base radius
+  /// (surface.merge_blend).
   double blend_fraction = 0.6;
 };
 
@@ -40,6 +43,8 @@ struct CapShape {
   double slope = 0;            ///< |df/dr| of the extension outside the footprint
   double blend_m = 0;          ///< smooth-union width (a height)
   double reach_m = 0;          ///< beyond this distance the drop cannot change the field
+  double round_reach_m = 0;    ///< the reach of its round cap (before the outline)
+  sim::Footprint outline;      ///< the contact line's radius per direction, over footprint_m
 };
 
 /// The field and its gradient at one point.
@@ -57,25 +62,12 @@ struct WaterSample {
   double height_dy() const { return (cap_field_m > 0 ? cap_dy : 0.0) + film_dy; }
 };
 
-/// Bilinear interpolation weights along one axis of the surface grid: between the centres of
-/// cells k0 and k1 (equal, with t = dt = 0, outside the outermost centres).
-struct FilmAxis {
-  int k0 = 0, k1 = 0;
-  double t = 0;   ///< weight of k1
-  double dt = 0;  ///< dt/dcoord (1/m)
-};
-/// The weights at pane coordinate `coord_m` on an axis of `n` cells of `cell_m`.
-FilmAxis film_axis(double coord_m, double cell_m, int n);
-/// Film thickness and gradient from the grid's cells at the weights (ax along x, ay along y).
-void sample_film(const sim::SurfaceGrid& grid, const FilmAxis& ax, const FilmAxis& ay,
-                 WaterSample& s);
-
-/// The water height field of one frame. Holds references to `drops` and `grid`, which must
+/// The water height field of one frame. Holds references to `drops` and `film`, which must
 /// outlive it. Thread-safe for concurrent sampling.
 class HeightField {
  public:
-  /// `grid` may be null or empty (no film). Drops with no volume are ignored.
-  HeightField(const std::vector<sim::Droplet>& drops, const sim::SurfaceGrid* grid,
+  /// `film` may be null or empty (no film). Drops with no volume are ignored.
+  HeightField(const std::vector<sim::Droplet>& drops, const sim::FilmLayer* film,
               HeightFieldOptions options = {});
 
   /// Field, gradient, film and dominant drop at pane point (x, y).
@@ -86,8 +78,10 @@ class HeightField {
   double cap_height_m(double x_m, double y_m) const;
   /// Fills the caps part of `s` (cap_field_m, cap_dx, cap_dy, drop) at (x, y).
   void sample_caps(double x_m, double y_m, WaterSample& s) const;
-  /// The grid the film comes from (null when none).
-  const sim::SurfaceGrid* grid() const { return grid_; }
+  /// Fills the film part of `s` (film_m, film_dx, film_dy) at (x, y).
+  void sample_film(double x_m, double y_m, WaterSample& s) const;
+  /// The film (null when none).
+  const sim::FilmLayer* film() const { return film_; }
 
   const std::vector<sim::Droplet>& drops() const { return *drops_; }
   /// The prepared caps, same indices as drops().
@@ -98,7 +92,7 @@ class HeightField {
 
  private:
   const std::vector<sim::Droplet>* drops_;
-  const sim::SurfaceGrid* grid_;
+  const sim::FilmLayer* film_;
   HeightFieldOptions options_;
   std::vector<CapShape> caps_;
   DropIndex index_;

@@ -95,10 +95,10 @@ void write_vdb(const std::string& path, const field::HeightField& field, const A
 }
 
 void write_vdb(const std::string& path, const std::vector<sim::Droplet>& drops,
-               const sim::SurfaceGrid& grid, const AovHeader& header, const VdbOptions& options) {
+               const AovHeader& header, const VdbOptions& options) {
   const std::vector<sim::Droplet> on_glass =
       sim::drops_on_pane(drops, header.pane_width_m, header.pane_height_m);
-  const field::HeightField field(on_glass, &grid);
+  const field::HeightField field(on_glass, nullptr);
   write_vdb(path, field, header, options);
 }
 

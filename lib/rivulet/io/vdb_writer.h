@@ -32,9 +32,8 @@ void write_vdb(const std::string& path, const field::HeightField& field, const A
                const VdbOptions& options = {});
 
 /// Same, building the height field from the drops on the pane (sim/on_pane.h: a drop that ran
-/// off an edge is no water on the glass) and the surface grid (the AOVs' defaults).
+/// off an edge is no water on the glass); the level set holds the drops, not the film.
 void write_vdb(const std::string& path, const std::vector<sim::Droplet>& drops,
-               const sim::SurfaceGrid& grid, const AovHeader& header,
-               const VdbOptions& options = {});
+               const AovHeader& header, const VdbOptions& options = {});
 
 }  // namespace rivulet::io

@@ -15,7 +15,7 @@ namespace rivulet::sim {
 namespace {
 
 constexpr char kMagic[8] = {'R', 'V', 'L', 'T', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
@@ -36,6 +36,11 @@ class Writer {
     std::uint64_t bits;
     std::memcpy(&bits, &v, 8);
     u64(bits);
+  }
+  void f32(float v) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, 4);
+    for (int b = 0; b < 4; ++b) out_.push_back(static_cast<char>((bits >> (8 * b)) & 0xff));
   }
   void str(const std::string& s) {
     u64(s.size());
@@ -66,6 +71,17 @@ class Reader {
     std::memcpy(&v, &bits, 8);
     return v;
   }
+  float f32() {
+    need(4);
+    std::uint32_t bits = 0;
+    for (int b = 0; b < 4; ++b) {
+      bits |= static_cast<std::uint32_t>(static_cast<unsigned char>(data_[pos_ + b])) << (8 * b);
+    }
+    pos_ += 4;
+    float v;
+    std::memcpy(&v, &bits, 4);
+    return v;
+  }
   std::string str() {
     const std::uint64_t n = u64();
     need(n);
@@ -93,7 +109,7 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-constexpr std::uint64_t kDropBytes = 8 * 14;
+constexpr std::uint64_t kDropBytes = 8 * 20;
 
 std::string read_all(const std::string& path) {
   struct stat st {};
@@ -139,8 +155,11 @@ void write_checkpoint(const std::string& path, const SimState& s, const std::str
   w.f64(s.budget.emitted_m3);
   w.f64(s.budget.evaporated_m3);
   w.f64(s.budget.removed_m3);
-  w.u64(s.film_m.size());
-  for (double f : s.film_m) w.f64(f);
+  w.i64(s.film_cols);
+  w.i64(s.film_rows);
+  w.u64(s.film_tiles.size() / 2);
+  for (std::int32_t t : s.film_tiles) w.i64(t);
+  for (float f : s.film_texels) w.f32(f);
   w.u64(s.drops.size());
   for (const Droplet& d : s.drops) {
     w.u64(d.id);
@@ -153,10 +172,12 @@ void write_checkpoint(const std::string& path, const SimState& s, const std::str
     w.f64(d.age_s);
     w.f64(d.off_pane_s);
     w.u64(d.moving ? 1 : 0);
-    w.i64(d.cell);
     w.f64(d.steer_tan);
     w.f64(d.steer_travel_m);
     w.f64(d.bead_travel_m);
+    const ContactLine& c = d.shape;
+    for (double v : {c.axis_x, c.axis_y, c.front, c.rear, c.half_width, c.corner_cot, c.noise})
+      w.f64(v);
   }
   w.u64(fnv1a(w.bytes()));
   core::write_file_atomically(path, w.bytes());
@@ -192,8 +213,13 @@ SimState read_checkpoint(const std::string& path, const std::string& expected_ha
   s.budget.emitted_m3 = r.f64();
   s.budget.evaporated_m3 = r.f64();
   s.budget.removed_m3 = r.f64();
-  s.film_m.resize(r.count(8));
-  for (double& f : s.film_m) f = r.f64();
+  s.film_cols = static_cast<int>(r.i64());
+  s.film_rows = static_cast<int>(r.i64());
+  const std::size_t tiles = r.count(2 * 8 + 4 * FilmLayer::kTileTexels);
+  s.film_tiles.resize(2 * tiles);
+  for (std::int32_t& t : s.film_tiles) t = static_cast<std::int32_t>(r.i64());
+  s.film_texels.resize(tiles * FilmLayer::kTileTexels);
+  for (float& f : s.film_texels) f = r.f32();
   s.drops.resize(r.count(kDropBytes));
   for (Droplet& d : s.drops) {
     d.id = r.u64();
@@ -206,10 +232,13 @@ SimState read_checkpoint(const std::string& path, const std::string& expected_ha
     d.age_s = r.f64();
     d.off_pane_s = r.f64();
     d.moving = r.u64() != 0;
-    d.cell = static_cast<std::int32_t>(r.i64());
     d.steer_tan = r.f64();
     d.steer_travel_m = r.f64();
     d.bead_travel_m = r.f64();
+    ContactLine& c = d.shape;
+    for (double* v :
+         {&c.axis_x, &c.axis_y, &c.front, &c.rear, &c.half_width, &c.corner_cot, &c.noise})
+      *v = r.f64();
   }
   if (r.pos() != body.size()) throw IoError(path + ": checkpoint has trailing data");
   return s;

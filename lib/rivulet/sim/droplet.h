@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "rivulet/sim/contact_line.h"
+
 namespace rivulet::sim {
 
 struct Droplet {
@@ -16,10 +18,10 @@ struct Droplet {
   double age_s = 0;               ///< time since it was emitted
   double off_pane_s = 0;          ///< time spent outside the pane (retired after a lifetime)
   bool moving = false;            ///< pinned (false) or sliding (true): hysteresis state
-  std::int32_t cell = -1;         ///< coarse grid cell it was last booked in (-1: none)
   double steer_tan = 0;           ///< meander heading: tan of its angle off the drive's direction
   double steer_travel_m = -1;     ///< slid since the last heading decision (< 0: none yet)
   double bead_travel_m = 0;       ///< distance slid pearling since it last shed a pearl
+  ContactLine shape;              ///< its footprint (contact_line.h)
 };
 
 }  // namespace rivulet::sim

@@ -21,7 +21,7 @@ constexpr double kMmPerHourToMPerS = 1e-3 / 3600.0;
 constexpr int kMaskTries = 16;
 }  // namespace
 
-void Simulation::add_drop(double x, double y, double volume_m3, double vx, double vy) {
+Droplet Simulation::new_drop(double x, double y, double volume_m3, double vx, double vy) {
   Droplet d;
   d.id = state_.next_id++;
   d.x_m = x;
@@ -31,9 +31,12 @@ void Simulation::add_drop(double x, double y, double volume_m3, double vx, doubl
   d.volume_m3 = volume_m3;
   d.contact_angle_rad = field_.at(x, y).mean_rad;
   d.moving = vx != 0 || vy != 0;
-  if (on_pane(x, y))
-    d.cell = static_cast<std::int32_t>(grid_.index(grid_.col_of(x), grid_.row_of(y)));
-  state_.drops.push_back(d);
+  d.shape.noise = d.moving ? 0.0 : params_.surface.shape_noise;  // pinned where it lands
+  return d;
+}
+
+void Simulation::add_drop(double x, double y, double volume_m3, double vx, double vy) {
+  state_.drops.push_back(new_drop(x, y, volume_m3, vx, vy));
   state_.budget.emitted_count += 1;
   state_.budget.emitted_m3 += volume_m3;
 }
@@ -140,10 +143,7 @@ void Simulation::emit_condensation() {
                          r.condensation_nucleation, r.condensation_fog);
   const double growth_m3 = split.per_drop_m3 * static_cast<double>(state_.drops.size());
   if (split.fog_m3 > 0) {
-    const double film_m = split.fog_m3 / (w * h);
-    for (double& f : grid_.film_m) f += film_m;
-    state_.budget.emitted_m3 +=
-        film_m * grid_.cell_area_m2() * static_cast<double>(grid_.film_m.size());
+    state_.budget.emitted_m3 += film_.add_everywhere(split.fog_m3 / (w * h));
   }
   state_.condensation_owed_m3 += split.nuclei_m3;
   while (state_.condensation_owed_m3 >= r.condensation_volume_m3) {

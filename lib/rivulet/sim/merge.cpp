@@ -24,8 +24,9 @@ void merge_pair(Droplet& into, const Droplet& from) {
 
 namespace {
 
-constexpr double kNoRadius = -1e300;        // no active drop in a grid entry
-constexpr std::uint32_t kCrowdedCell = 16;  // cells holding more drops are checked for coincidence
+constexpr double kNoRadius = -1e300;  // no active drop in a grid entry
+constexpr std::uint32_t kCrowdedCell = 16;
+constexpr double kStretchRatio = 0.2;  // cells holding more drops are checked for coincidence
 
 }  // namespace
 
@@ -189,7 +190,20 @@ std::size_t MergeGrid::merge(std::vector<Droplet>& drops, std::vector<double>& r
     if (!alive[i]) continue;
     const std::uint32_t root = find(static_cast<std::uint32_t>(i));
     if (root == i) continue;
-    merge_pair(drops[root], drops[i]);
+    Droplet& into = drops[root];
+    const Droplet& from = drops[i];
+    const double a1 = radius[root], a2 = radius[i];
+    const double small = std::min(into.volume_m3, from.volume_m3);
+    const double large = std::max(into.volume_m3, from.volume_m3);
+    // comparable drops join into one stretched footprint that relaxes (contact_line.h); a drop
+    // sweeping up a much smaller one keeps its own shape
+    const bool stretch = small > kStretchRatio * large;
+    const ContactLine joined = stretch
+                                   ? merged_shape(from.x_m - into.x_m, from.y_m - into.y_m, a1, a2,
+                                                  std::cbrt(a1 * a1 * a1 + a2 * a2 * a2))
+                                   : (from.volume_m3 > into.volume_m3 ? from.shape : into.shape);
+    merge_pair(into, from);
+    into.shape = joined;
     alive[i] = 0;
     active[root] = 1;
     ++merged;

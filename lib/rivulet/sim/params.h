@@ -40,14 +40,19 @@ struct SurfaceParams {
   double receding_deg = 15.0;
   double aff = 5.0;        ///< thesis 16.3.1: affinity = aff / R
   double roughness = 0.0;  ///< kr of thesis 2.5.1: tangential force scaled by (1 - kr)
-  double cell_m = 0.005;   ///< coarse grid cell size (surface.cell_mm)
+  double cell_m = 0.005;   ///< coarse affinity grid cell size (surface.cell_mm)
   int grid_cols = 0;       ///< surface.grid override; 0: from cell_m
   int grid_rows = 0;
   double neutral_code = 128;      ///< map code value R where the material's own angles apply
   double heterogeneity = 0.1;     ///< per-cell random affinity spread (relative), from the seed
   double friction_beta = 100.0;   ///< Li et al. 2023 contact-line friction coefficient
   double dynamic_ratio = 0.8;     ///< moving drop's F0 over the static Furmidge retention
-  double film_m = 10e-6;          ///< film left per cell by a large drop (Kaneda m_max)
+  double film_m = 10e-6;          ///< film a large drop leaves (Kaneda m_max as a thickness)
+  double film_texel_m = 0.5e-3;   ///< texel of the fine film (sim/film_layer.h)
+  double film_bead_m = 2e-6;      ///< a film tile thinner than this everywhere beads up
+  double shape_noise = 0.1;       ///< amplitude of a resting drop's pinned outline
+  double shape_pinning = 0.5;     ///< share of the hysteresis band that pins a resting shape
+  double merge_blend = 0.6;       ///< smooth-union width of the drops' caps (thesis 17.3)
   double trail_min_m3 = 0.05e-9;  ///< Kaneda m_min as a volume
   double trail_w2 = 0.1;          ///< Kaneda w2
   double meander = 0.3;           ///< lateral steering force over the downhill weight

@@ -78,7 +78,8 @@ core::Schema sim_schema() {
       .number("surface.receding_deg", 15, 0, 179, "receding contact angle (<= advancing)")
       .number("surface.aff", 5.0, 0, 1000, "affinity factor: affinity = aff / R (thesis 16.3.1)")
       .number("surface.roughness", 0.0, 0, 1, "kr: tangential force scaled by (1 - kr)")
-      .number("surface.cell_mm", 5, 0.1, 10000, "coarse wetness grid cell size (mm)")
+      .number("surface.cell_mm", 5, 0.1, 10000,
+              "coarse grid cell size (mm): patches of surface.heterogeneity")
       .vec2("surface.grid", std::nullopt, 1, 4096, "[cols, rows]: overrides cell_mm")
       .optional_string("surface.affinity_map", "affinity map image (first channel, 8-bit code)")
       .optional_string("surface.run_mask",
@@ -90,7 +91,15 @@ core::Schema sim_schema() {
       .number("surface.heterogeneity", 0.1, 0, 1, "per-cell random affinity spread")
       .number("surface.friction_beta", 100, 1, 1000, "contact-line friction beta (Li 2023)")
       .number("surface.dynamic_ratio", 0.8, 0, 1, "kinetic over static hysteresis force")
-      .number("surface.film_um", 10, 0, 1000, "film a large drop leaves per cell (Kaneda m_max)")
+      .number("surface.film_um", 10, 0, 1000, "film a large drop leaves behind it (Kaneda m_max)")
+      .number("surface.film_texel_mm", 0.5, 0.05, 0.5, "texel of the fine water film (mm)")
+      .number("surface.film_bead_um", 2, 0, 1000,
+              "film thinner than this over a tile beads up into a drop (um)")
+      .number("surface.shape_noise", 0.1, 0, 0.5, "irregularity of a resting drop's outline")
+      .number("surface.shape_pinning", 0.5, 0, 1,
+              "share of the hysteresis band that keeps a resting drop's shape")
+      .number("surface.merge_blend", 0.6, 0, 3,
+              "smooth-union width of close drops, over the smaller's radius (thesis 17.3)")
       .number("surface.trail_min_ul", 0.05, 0, 1000, "Kaneda m_min (uL)")
       .number("surface.trail_w2", 0.1, 0.001, 1, "Kaneda w2")
       .number("surface.meander", 0.3, 0, 5, "meander steering force over downhill weight")
@@ -174,6 +183,11 @@ void read_surface(const core::ResolvedConfig& c, const core::Config* source, Sur
   s.friction_beta = c.number("surface.friction_beta");
   s.dynamic_ratio = c.number("surface.dynamic_ratio");
   s.film_m = c.number("surface.film_um") * 1e-6;
+  s.film_texel_m = c.number("surface.film_texel_mm") * 1e-3;
+  s.film_bead_m = c.number("surface.film_bead_um") * 1e-6;
+  s.shape_noise = c.number("surface.shape_noise");
+  s.shape_pinning = c.number("surface.shape_pinning");
+  s.merge_blend = c.number("surface.merge_blend");
   s.trail_min_m3 = c.number("surface.trail_min_ul") * 1e-9;
   s.trail_w2 = c.number("surface.trail_w2");
   s.meander = c.number("surface.meander");

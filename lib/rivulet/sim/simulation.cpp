@@ -10,6 +10,7 @@
 #include "rivulet/core/error.h"
 #include "rivulet/core/rng.h"
 #include "rivulet/sim/constants.h"
+#include "rivulet/sim/contact_line.h"
 #include "rivulet/sim/detachment.h"
 #include "rivulet/sim/evaporation.h"
 #include "rivulet/sim/friction.h"
@@ -25,7 +26,7 @@ namespace rivulet::sim {
 
 namespace {
 constexpr double kDeg = kPi / 180.0;
-constexpr std::uint8_t kCrossed = 1, kTiny = 2, kDetached = 4, kMoved = 8;
+constexpr std::uint8_t kPath = 1, kTiny = 2, kDetached = 4, kMoved = 8;
 constexpr std::size_t kParallelGrain = 2048, kBlock = 16384;
 
 SurfaceGrid make_grid(const SimParams& p) {
@@ -39,7 +40,10 @@ SurfaceGrid make_grid(const SimParams& p) {
 }  // namespace
 
 Simulation::Simulation(SimParams params, SimMaps maps)
-    : params_(std::move(params)), maps_(std::move(maps)), grid_(make_grid(params_)) {
+    : params_(std::move(params)),
+      maps_(std::move(maps)),
+      grid_(make_grid(params_)),
+      film_(params_.pane.width_m, params_.pane.height_m, params_.surface.film_texel_m) {
   with_context("wind.flow_map '" + params_.wind.flow_map + "'",
                [&] { check_flow_map(maps_.flow); });
   field_ = SurfaceField(params_, maps_.affinity, grid_);
@@ -58,7 +62,6 @@ Simulation::Simulation(SimParams params, SimMaps maps)
   air_pane_y_m_s_ =
       params_.wind.boundary_factor * (params_.wind.air_m_s[1] - params_.pane.velocity_m_s[1]);
   kaneda_.m_min_kg = kWaterDensity_kg_m3 * params_.surface.trail_min_m3;
-  kaneda_.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * grid_.cell_area_m2();
   kaneda_.w2 = params_.surface.trail_w2;
   preroll_frames_ =
       static_cast<std::int64_t>(std::ceil(params_.time.preroll_s * params_.time.fps - 1e-9));
@@ -114,7 +117,11 @@ void Simulation::substep(std::int64_t frame, int s) {
   flags_.resize(n);
   alive_.assign(n, 1);
   active_.assign(n, 0);
-  std::fill(active_.begin() + static_cast<std::ptrdiff_t>(before_emit), active_.end(), 1);
+  // new drops are tested for merging; on the run's first substep so are the scripted and
+  // start-state drops, which were placed before it
+  const bool first = frame == first_simulated_frame() && s == 0;
+  std::fill(active_.begin() + static_cast<std::ptrdiff_t>(first ? 0 : before_emit), active_.end(),
+            1);
   spawned_.clear();
   // Block by block, so a block's drops are still in cache when they settle. update_drops never
   // reads what settle writes (film, counters, new drops), so this is the same as updating all
@@ -226,13 +233,8 @@ void Simulation::update_drops(std::size_t begin, std::size_t end, double frame_t
       }
     }
     if (tilt_rad_ > 0.5 * kPi && detaches(m, tilt_rad_, a, p.mean_rad)) flags |= kDetached;
-    if (flags & kMoved) {
-      const bool left = !on_pane(d.x_m, d.y_m);
-      if (left || grid_.col_of(d.x_m) != grid_.col_of(x_prev_[i]) ||
-          grid_.row_of(d.y_m) != grid_.row_of(y_prev_[i])) {
-        flags |= kCrossed;
-      }
-    }
+    if (flags & kMoved) flags |= kPath;
+    update_shape(d, p, a, std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s));
     flags_[i] = flags;
   }
 }
@@ -245,12 +247,8 @@ void Simulation::settle(std::size_t i) {
   b.evaporated_m3 += evap_[i];
   const std::uint8_t flags = flags_[i];
   if (flags & kTiny) {  // a residue too small to be a drop joins the film (or evaporates off it)
-    if (on_pane(d.x_m, d.y_m) && d.volume_m3 > 0) {
-      grid_.film_m[grid_.index(grid_.col_of(d.x_m), grid_.row_of(d.y_m))] +=
-          d.volume_m3 / grid_.cell_area_m2();
-    } else {
-      b.removed_m3 += d.volume_m3;
-    }
+    const double joined = on_pane(d.x_m, d.y_m) ? film_.add_at(d.x_m, d.y_m, d.volume_m3) : 0.0;
+    b.removed_m3 += d.volume_m3 - joined;
     alive_[i] = 0;
     return;
   }
@@ -259,8 +257,8 @@ void Simulation::settle(std::size_t i) {
     alive_[i] = 0;
     return;
   }
-  if (flags & kCrossed) {
-    cross_cells(i);
+  if (flags & kPath) {
+    wet_path(i);
     if (d.volume_m3 <= 0) {
       alive_[i] = 0;
       return;
@@ -331,7 +329,7 @@ void Simulation::decide_heading(Droplet& d, double radius_m) {
     probe.offset_rad = offsets[k];
     probe.exists = on_pane(px, py);
     if (probe.exists) {
-      probe.film_m = grid_.film_m[grid_.index(grid_.col_of(px), grid_.row_of(py))];
+      probe.film_m = film_.at_point(px, py);
       probe.affinity = field_.affinity_smooth(px, py);
     }
     uniform = uniform && probe.exists && probe.film_m == fan[0].film_m &&
@@ -341,42 +339,61 @@ void Simulation::decide_heading(Droplet& d, double radius_m) {
   d.steer_tan = uniform ? 0.0 : std::tan(offsets[choose_heading(fan, tilt_rad_, max_steer_rad_)]);
 }
 
-void Simulation::cross_cells(std::size_t i) {
-  Droplet& d = state_.drops[i];
-  const double x0 = x_prev_[i], y0 = y_prev_[i];
-  if (on_pane(x0, y0)) {
-    d.cell = static_cast<std::int32_t>(grid_.index(grid_.col_of(x0), grid_.row_of(y0)));
-  }
-  const double speed = std::hypot(d.vx_m_s, d.vy_m_s);
-  const double ux = speed > 0 ? std::abs(d.vx_m_s) / speed : 0.0;
-  const double uy = speed > 0 ? std::abs(d.vy_m_s) / speed : 1.0;
-  const double path = ux * grid_.cell_width_m() + uy * grid_.cell_height_m();
-  walk_cells(grid_, x0, y0, d.x_m, d.y_m, [&](int ci, int cj) {
-    if (d.volume_m3 <= 0) return;
-    if (d.cell >= 0) deposit(d, static_cast<std::size_t>(d.cell));
-    if (d.volume_m3 <= 0) return;
-    const std::size_t c = grid_.index(ci, cj);
-    // Alg. 2 step 1: pick up the water of the part of the cell the drop sweeps
-    const double a = base_radius_m(d);
-    const double share = std::min(1.0, 2.0 * a * path / grid_.cell_area_m2());
-    const double taken = share * grid_.film_m[c];
-    grid_.film_m[c] -= taken;
-    d.volume_m3 += taken * grid_.cell_area_m2();
-    d.cell = static_cast<std::int32_t>(c);
-  });
-  if (!on_pane(d.x_m, d.y_m) && d.volume_m3 > 0) {
-    if (d.cell >= 0) deposit(d, static_cast<std::size_t>(d.cell));
-    d.cell = -1;
-  }
+// The shape law of contact_line.h: running drops stretch with their capillary number and grow a
+// rear corner, resting ones relax toward round within the pinning band; at the line's own rate.
+void Simulation::update_shape(Droplet& d, const SurfaceProps& p, double a, double speed) {
+  const SurfaceParams& sp = params_.surface;
+  const ShapeAngles angles{p.advancing_rad, p.receding_rad, p.mean_rad};
+  const ContactLine target =
+      d.moving && speed > 0 ? running_shape(kWaterViscosity_Pa_s * speed / kWaterSurfaceTension_N_m,
+                                            d.vx_m_s / speed, d.vy_m_s / speed, angles)
+                            : resting_shape(d.shape, angles, sp.shape_pinning, sp.shape_noise);
+  const double tau = shape_relax_time_s(a, p.mean_rad, sp.friction_beta);
+  relax_toward(d.shape, target, dt_ / (tau + dt_));
 }
 
-void Simulation::deposit(Droplet& d, std::size_t cell) {
-  const double f = grid_.affinity[cell] / kReferenceAffinity;
-  const double left_kg = remaining_mass_kg(kWaterDensity_kg_m3 * d.volume_m3, f, kaneda_);
-  double left_m3 = left_kg / kWaterDensity_kg_m3;
-  if (left_m3 >= d.volume_m3) left_m3 = d.volume_m3;
-  grid_.film_m[cell] += left_m3 / grid_.cell_area_m2();
-  d.volume_m3 -= left_m3;
+// Alg. 2 step 1 and thesis 9.2 on the fine film: drop i takes up the film its footprint sweeps
+// and lays Kaneda's remaining mass behind it, per unit length of its path, as wide as it is.
+void Simulation::wet_path(std::size_t i) {
+  Droplet& d = state_.drops[i];
+  const double x0 = x_prev_[i], y0 = y_prev_[i];
+  const double length = std::hypot(d.x_m - x0, d.y_m - y0);
+  if (!(length > 0)) return;
+  const double half_w = radius_[i] * footprint_half_width(d.shape);
+  d.volume_m3 += film_.take_band(x0, y0, d.x_m, d.y_m, half_w);
+  // what a cell as wide as the trail would keep (Kaneda's m' with m_max over w x w), as a
+  // thickness over it: laid on each texel the band covers
+  const double w = 2 * half_w;
+  KanedaParams k = kaneda_;
+  k.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * w * w;
+  const double factor = field_.at(x0, y0).factor;
+  const double left_m3 =
+      remaining_mass_kg(kWaterDensity_kg_m3 * d.volume_m3, factor, k) / kWaterDensity_kg_m3;
+  const double laid =
+      film_.deposit_band(x0, y0, d.x_m, d.y_m, half_w, left_m3 / (w * w), d.volume_m3);
+  d.volume_m3 -= laid;
+}
+
+// A film tile that has thinned below surface.film_bead_um everywhere dewets: its water gathers
+// into one drop at its centre of mass (when that is a drop, not a residue).
+void Simulation::bead_film() {
+  const double texel = film_.texel_m(), area = film_.texel_area_m2();
+  const int n = FilmLayer::kTile;
+  for (const std::size_t index : thin_tiles_) {
+    const FilmLayer::Tile t = film_.tile(index);
+    double sum = 0, sx = 0, sy = 0;
+    for (int k = 0; k < FilmLayer::kTileTexels; ++k) {
+      const double v = t.texels[k];
+      sum += v;
+      sx += v * (t.tile_col * n + k % n + 0.5);
+      sy += v * (t.tile_row * n + k / n + 0.5);
+    }
+    if (sum * area < params_.retire.min_volume_m3) continue;
+    const double x = sx / sum * texel, y = sy / sum * texel;
+    if (!on_pane(x, y)) continue;
+    const double volume = film_.clear_tile(t.tile_col, t.tile_row);
+    state_.drops.push_back(new_drop(x, y, volume, 0, 0));
+  }
 }
 
 void Simulation::merge_and_compact() {
@@ -398,15 +415,12 @@ void Simulation::merge_and_compact() {
   state_.drops.resize(out);
 }
 
+// The film's evaporation over dt, and the beading of the tiles it leaves thin.
 void Simulation::evaporate_film(double dt) {
   const double loss_m = film_evaporation_kg_m2_s(evap_drive_) * dt / kWaterDensity_kg_m3;
-  if (loss_m <= 0) return;
-  const double area = grid_.cell_area_m2();
-  for (double& f : grid_.film_m) {
-    const double lost = std::min(f, loss_m);
-    f -= lost;
-    state_.budget.evaporated_m3 += lost * area;
-  }
+  state_.budget.evaporated_m3 +=
+      film_.evaporate(loss_m, static_cast<float>(params_.surface.film_bead_m), &thin_tiles_);
+  bead_film();
 }
 
 FrameStats Simulation::stats() const {
@@ -422,7 +436,7 @@ FrameStats Simulation::stats() const {
       covered += kPi * a * a;
     }
   }
-  s.film_m3 = grid_.film_volume_m3();
+  s.film_m3 = film_.volume_m3();
   s.coverage = std::min(1.0, covered / (params_.pane.width_m * params_.pane.height_m));
   s.budget = state_.budget;
   return s;
@@ -430,17 +444,39 @@ FrameStats Simulation::stats() const {
 
 SimState Simulation::snapshot() const {
   SimState s = state_;
-  s.film_m = grid_.film_m;
+  s.film_cols = film_.cols();
+  s.film_rows = film_.rows();
+  for (const FilmLayer::Tile& t : film_.tiles()) {
+    s.film_tiles.push_back(t.tile_col);
+    s.film_tiles.push_back(t.tile_row);
+    s.film_texels.insert(s.film_texels.end(), t.texels, t.texels + FilmLayer::kTileTexels);
+  }
   return s;
 }
 
 void Simulation::restore(SimState state) {
-  if (state.film_m.size() != grid_.film_m.size()) {
-    throw ValueError("checkpoint grid has " + std::to_string(state.film_m.size()) +
-                     " cells, the config's has " + std::to_string(grid_.film_m.size()));
+  if (state.film_cols != film_.cols() || state.film_rows != film_.rows()) {
+    throw ValueError("checkpoint film has " + std::to_string(state.film_cols) + " x " +
+                     std::to_string(state.film_rows) + " texels, the config's has " +
+                     std::to_string(film_.cols()) + " x " + std::to_string(film_.rows()));
   }
-  grid_.film_m = std::move(state.film_m);
-  state.film_m.clear();
+  const std::size_t tiles = state.film_tiles.size() / 2;
+  if (state.film_tiles.size() != 2 * tiles ||
+      state.film_texels.size() != tiles * FilmLayer::kTileTexels) {
+    throw ValueError("checkpoint film tiles and texels do not match");
+  }
+  FilmLayer film(params_.pane.width_m, params_.pane.height_m, params_.surface.film_texel_m);
+  for (std::size_t t = 0; t < tiles; ++t) {
+    const std::int32_t col = state.film_tiles[2 * t], row = state.film_tiles[2 * t + 1];
+    if (col < 0 || row < 0 || col >= film.tile_cols() || row >= film.tile_rows()) {
+      throw ValueError("checkpoint film tile (" + std::to_string(col) + ", " + std::to_string(row) +
+                       ") lies outside the film");
+    }
+    film.set_tile(col, row, state.film_texels.data() + t * FilmLayer::kTileTexels);
+  }
+  film_ = std::move(film);
+  state.film_tiles.clear();
+  state.film_texels.clear();
   state_ = std::move(state);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rivulet/sim/droplet.h"
+#include "rivulet/sim/film_layer.h"
 #include "rivulet/sim/map2d.h"
 #include "rivulet/sim/merge.h"
 #include "rivulet/sim/params.h"
@@ -37,7 +38,10 @@ struct SimState {
   std::uint64_t rain_index = 0, condensation_index = 0;
   WaterBudget budget;
   std::vector<Droplet> drops;
-  std::vector<double> film_m;  ///< the grid's film, cols * rows (filled by snapshot())
+  /// The fine film (filled by snapshot()): its texel grid and its stored tiles in tile order.
+  int film_cols = 0, film_rows = 0;
+  std::vector<std::int32_t> film_tiles;  ///< tile column, tile row of each stored tile
+  std::vector<float> film_texels;        ///< FilmLayer::kTileTexels per stored tile
 };
 
 /// Per-frame figures (the --json summary).
@@ -53,7 +57,10 @@ class Simulation {
   explicit Simulation(SimParams params, SimMaps maps = {});
 
   const std::vector<Droplet>& drops() const { return state_.drops; }
+  /// The coarse grid: the surface's affinity per cell (its film is unused, see film()).
   const SurfaceGrid& grid() const { return grid_; }
+  /// The water film at pixel resolution.
+  const FilmLayer& film() const { return film_; }
   const SimParams& params() const { return params_; }
   const WaterBudget& budget() const { return state_.budget; }
   /// A copy of the whole evolving state (drops, counters, film) for a checkpoint.
@@ -84,12 +91,14 @@ class Simulation {
   void emit(double frame_time);
   void emit_rain(double frame_time);
   void emit_condensation();
+  Droplet new_drop(double x, double y, double volume_m3, double vx, double vy);
   void add_drop(double x, double y, double volume_m3, double vx, double vy);
   void add_raindrop(double x, double y, double diameter_m, std::uint64_t index);
   void substep(std::int64_t frame, int s);
   void update_drops(std::size_t begin, std::size_t end, double frame_time);
-  void cross_cells(std::size_t i);
-  void deposit(Droplet& d, std::size_t cell);
+  void wet_path(std::size_t i);
+  void update_shape(Droplet& d, const SurfaceProps& p, double a, double speed);
+  void bead_film();
   void shed(std::size_t i);
   void decide_heading(Droplet& d, double radius_m);
   double radius_of(double volume_m3, const SurfaceProps& p) const;
@@ -103,6 +112,7 @@ class Simulation {
   SimParams params_;
   SimMaps maps_;
   SurfaceGrid grid_;
+  FilmLayer film_;
   SurfaceField field_;
   KanedaParams kaneda_;
   MergeGrid merger_;
@@ -122,6 +132,7 @@ class Simulation {
   std::vector<double> radius_, x_prev_, y_prev_, evap_;
   std::vector<std::uint8_t> flags_, alive_, active_;
   std::vector<Droplet> spawned_;
+  std::vector<std::size_t> thin_tiles_;  ///< film tiles thin enough to bead (evaporate_film)
 };
 
 }  // namespace rivulet::sim

@@ -1,0 +1,119 @@
+/// @file film_layer.h
+/// @brief The water film on the glass at pixel resolution: the water drops leave behind them
+/// (Kaneda's remaining mass, thesis 9.2, laid per unit length of path), rivulets and the fog of
+/// condensation, as a thickness (metres) per texel of `texel_m` (<= 0.5 mm).
+///
+/// Sparse: the pane is cut into tiles of kTile x kTile texels and only tiles that hold water are
+/// stored (one float per texel, 256 bytes a tile, plus 4 bytes of directory per tile of the pane),
+/// so memory follows the wet area. A 2-D structure of sim's own: OpenVDB's trees are 3-D and a
+/// one-texel-thick film would use one voxel layer of every 8x8x8 leaf.
+///
+/// Texel (i, j) covers x in [i t, (i+1) t), y in [j t, (j+1) t): j = 0 is the BOTTOM row (y up,
+/// as the pane). Every change returns the volume it really moved, worked out from the stored
+/// floats, so the water bookkeeping stays closed to double rounding.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rivulet::sim {
+
+class FilmLayer {
+ public:
+  static constexpr int kTile = 8;
+  static constexpr int kTileTexels = kTile * kTile;
+
+  FilmLayer() = default;
+  /// A dry film over a pane of width x height at texels of `texel_m` (the last column and row
+  /// may reach past the pane's edge).
+  FilmLayer(double width_m, double height_m, double texel_m);
+
+  int cols() const { return cols_; }
+  int rows() const { return rows_; }
+  double texel_m() const { return texel_m_; }
+  double texel_area_m2() const { return texel_m_ * texel_m_; }
+  bool empty() const { return cols_ == 0; }
+
+  /// Thickness of texel (i, j) (0 outside the film or where no tile is stored).
+  float at(int i, int j) const {
+    if (i < 0 || j < 0 || i >= cols_ || j >= rows_) return 0.0f;
+    const std::int32_t slot = dir_[tile_index(i, j)];
+    return slot < 0 ? 0.0f : data_[texel_offset(slot, i, j)];
+  }
+  /// Thickness of the texel holding pane point (x, y).
+  float at_point(double x_m, double y_m) const;
+  /// Thickness interpolated bilinearly between texel centres, and its gradient (1/m).
+  double sample(double x_m, double y_m, double* d_dx = nullptr, double* d_dy = nullptr) const;
+
+  /// Lays `thickness_m` on each texel whose centre lies in the band a segment from (x0, y0) to
+  /// (x1, y1) sweeps at half-width `half_width_m` (half-open along the segment, so consecutive
+  /// segments of a path cover each texel once), or less, evenly, where that would be more than
+  /// `max_volume_m3`. Returns the volume laid.
+  double deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
+                      double thickness_m, double max_volume_m3);
+  /// Removes and returns the water of the texels whose centres lie in that band.
+  double take_band(double x0, double y0, double x1, double y1, double half_width_m);
+  /// Adds `volume_m3` to the texel holding (x, y); returns the volume added (0 off the film).
+  double add_at(double x_m, double y_m, double volume_m3);
+  /// Adds a uniform thickness to every texel on the pane; returns the volume added.
+  double add_everywhere(double thickness_m);
+  /// Thins every texel by `loss_m` (not below 0) and drops tiles left dry; returns the volume
+  /// removed. With `thin`, also lists the tiles (directory indices) whose thickest texel is then
+  /// below `thin_m`.
+  double evaporate(double loss_m, float thin_m = 0, std::vector<std::size_t>* thin = nullptr);
+
+  /// Total water (m^3): the running sum of every change (what the changes returned).
+  double volume_m3() const { return total_m3_; }
+  /// Total water (m^3) summed over the texels, in tile order (equal to volume_m3() to rounding).
+  double summed_volume_m3() const;
+  /// Texels holding water, texels stored, and the bytes the film takes (tiles and directory).
+  std::size_t wet_texels() const;
+  std::size_t stored_texels() const { return (tile_key_.size() - free_.size()) * kTileTexels; }
+  std::size_t memory_bytes() const;
+
+  /// A stored tile, for checkpoints and for walking the wet area: its tile column and row and
+  /// its texels (row-major, row 0 at the bottom).
+  struct Tile {
+    std::int32_t tile_col = 0, tile_row = 0;
+    const float* texels = nullptr;
+  };
+  /// The stored tiles in tile order (row by row from the bottom).
+  std::vector<Tile> tiles() const;
+  /// The stored tile at directory index `index` (texels null when none is stored there).
+  Tile tile(std::size_t index) const;
+  /// Replaces tile (tile_col, tile_row) with `texels` (kTileTexels values).
+  void set_tile(std::int32_t tile_col, std::int32_t tile_row, const float* texels);
+  int tile_cols() const { return tile_cols_; }
+  int tile_rows() const { return tile_rows_; }
+  /// Removes tile (tile_col, tile_row) and returns its water (m^3).
+  double clear_tile(std::int32_t tile_col, std::int32_t tile_row);
+
+ private:
+  std::size_t tile_index(int i, int j) const {
+    return static_cast<std::size_t>(j / kTile) * tile_cols_ + i / kTile;
+  }
+  static std::size_t texel_offset(std::int32_t slot, int i, int j) {
+    return static_cast<std::size_t>(slot) * kTileTexels + (j % kTile) * kTile + i % kTile;
+  }
+  /// Offset into data_ of texel (i, j), its tile stored first if it was not.
+  std::size_t texel_for_write(int i, int j);
+  std::int32_t allocate(std::size_t tile);
+  /// Calls f(j, i0, i1) for each row j whose texels i0..i1 have their centres in the band.
+  template <class F>
+  void for_band(double x0, double y0, double x1, double y1, double half_width_m, F&& f) const;
+
+  int cols_ = 0, rows_ = 0, tile_cols_ = 0, tile_rows_ = 0;
+  double width_m_ = 0, height_m_ = 0, texel_m_ = 0, inv_texel_ = 0;
+  std::vector<std::int32_t> dir_;        ///< per tile of the pane: its slot, or -1
+  std::vector<float> data_;              ///< kTileTexels floats per slot
+  std::vector<std::uint32_t> tile_key_;  ///< per slot: its tile index (free slots keep theirs)
+  std::vector<std::int32_t> free_;       ///< slots to reuse
+  struct Run {
+    int j, i0, i1;
+  };
+  std::vector<Run> runs_;  ///< the rows of the band being written
+  double total_m3_ = 0;
+};
+
+}  // namespace rivulet::sim
