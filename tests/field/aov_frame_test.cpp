@@ -9,6 +9,7 @@
 #include "sim/droplet_fixtures.h"
 
 #include "rivulet/sim/cap.h"
+#include "rivulet/sim/contact_line.h"
 
 namespace rivulet::field {
 namespace {
@@ -79,6 +80,23 @@ TEST_P(SingleDrop, ThicknessIntegratesToTheVolumePlusFilm) {
   const double water = plane_sum(f, AovChannel::Thickness) * pixel_area;
   const double expect = 10e-9 + film.volume_m3();
   EXPECT_NEAR(water, expect, 0.005 * expect);
+}
+
+// Any contact line holds the drop's volume: a running drop's stretched, cornered footprint and a
+// resting drop's pinned outline integrate to it within 1 % (the bound) at 0.25 mm pixels.
+TEST_P(SingleDrop, AShapedDropsThicknessIntegratesToItsVolume) {
+  const sim::ShapeAngles glass = sim::shape_angles(70 * kPi / 180, 50 * kPi / 180, kPi / 3);
+  for (int k = 0; k < 2; ++k) {
+    sim::ContactLine shape = sim::running_shape(1.6 * glass.corner_ca, 0.6, -0.8, glass);
+    if (k == 1) shape = sim::resting_shape(sim::ContactLine{}, glass, 0.5, 0.3);
+    drops[0].shape = shape;
+    drops[0].x_m = 0.05;
+    drops[0].y_m = 0.05;
+    const AovFrame f = render();
+    const double water = plane_sum(f, AovChannel::Thickness) * 0.00025 * 0.00025;
+    EXPECT_NEAR(water, 10e-9, 0.01 * 10e-9) << (k ? "pinned" : "running");
+    EXPECT_NEAR(water, 10e-9, 0.002 * 10e-9) << (k ? "pinned" : "running");
+  }
 }
 
 TEST_P(SingleDrop, NormalsAreUnitAndPointOutwards) {

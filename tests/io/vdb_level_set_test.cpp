@@ -12,6 +12,8 @@
 
 #include "sim/droplet_fixtures.h"
 
+#include "rivulet/sim/contact_line.h"
+
 #include "rivulet/core/error.h"
 
 namespace rivulet::io {
@@ -69,6 +71,43 @@ double crossing_radius(const openvdb::FloatGrid& g, sim::DropsSide face, double 
 }
 
 class DropletLevelSet : public ::testing::TestWithParam<sim::DropsSide> {};
+
+// A running drop's stretched, cornered footprint (sim/contact_line.h): the level set's surface
+// lies within a voxel of the height field the AOVs carry, at every point of a grid over it where
+// the surface is less steep than 45 degrees.
+TEST_P(DropletLevelSet, AnElongatedDropsSurfaceIsTheHeightFieldsWithinAVoxel) {
+  const sim::DropsSide face = GetParam();
+  const double x0 = 0.03, y0 = 0.07;
+  std::vector<sim::Droplet> drops = {drop_at(x0, y0, 10.0, 60.0)};
+  const sim::ShapeAngles glass = sim::shape_angles(70 * kPi / 180, 50 * kPi / 180, kPi / 3);
+  drops[0].shape = sim::running_shape(1.6 * glass.corner_ca, 0.6, -0.8, glass);
+  const field::HeightField hf(drops, nullptr);
+  const DropletGrids grids = build_droplet_grids(hf, options_for(face));
+  const openvdb::FloatGrid& g = *grids.droplets;
+  const double a = base_radius_m(10.0, 60.0);
+  int checked = 0;
+  double length_lo = 0, length_hi = 0;  // extent along the axis where there is water
+  for (int iu = -60; iu <= 60; ++iu) {
+    for (int iv = -40; iv <= 40; ++iv) {
+      const double u = iu * a / 20, v = iv * a / 20;
+      const double x = x0 + 0.6 * u - 0.8 * v, y = y0 - 0.8 * u - 0.6 * v;
+      const double h = hf.cap_height_m(x, y);
+      if (h > 0 && iv == 0) {
+        length_lo = std::min(length_lo, u);
+        length_hi = std::max(length_hi, u);
+      }
+      const field::WaterSample ws = hf.sample(x, y);
+      // where the surface is steeper than 45 degrees a column's crossing also moves with the
+      // half-voxel sampling across: those points are the rim's, checked by the round test
+      if (h < 2 * kVoxel || ws.cap_dx * ws.cap_dx + ws.cap_dy * ws.cap_dy > 1) continue;
+      // a voxel, plus the quarter-voxel step of the probe that finds the crossing
+      EXPECT_NEAR(crossing_height(g, face, x, y), h, 1.25 * kVoxel) << u << ", " << v;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 200);
+  EXPECT_GT((length_hi - length_lo) / (2 * a), 1.2);  // it is longer than the round drop
+}
 
 TEST_P(DropletLevelSet, SingleDropHasTheCapsHeightAndFootprint) {
   const sim::DropsSide face = GetParam();

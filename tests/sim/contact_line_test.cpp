@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180;
 
 // The 45/15 degree window glass of the presets.
-const ShapeAngles kGlass{45 * kDeg, 15 * kDeg, 30 * kDeg};
+const ShapeAngles kGlass = shape_angles(45 * kDeg, 15 * kDeg, 30 * kDeg);
 
 double area_over_pi(const Footprint& f) {  // (1/2) integral of r^2 dpsi, 20 000 samples
   const int n = 20000;

@@ -41,7 +41,8 @@ TEST(Evaporation, TenMicronFilmLastsAboutAMinute) {
     for (int ti = 0; ti < film.tile_cols(); ++ti) {
       s.film_tiles.push_back(ti);
       s.film_tiles.push_back(tj);
-      s.film_texels.insert(s.film_texels.end(), FilmLayer::kTileTexels, 10e-6f);
+      s.film_texels.insert(s.film_texels.end(), FilmLayer::kTileTexels,
+                           static_cast<FilmLayer::Units>(10e-6 / FilmLayer::kUnit_m));
     }
   }
   sim.restore(s);
@@ -53,7 +54,7 @@ TEST(Evaporation, TenMicronFilmLastsAboutAMinute) {
   EXPECT_EQ(sim.film().volume_m3(), 0);
   EXPECT_EQ(sim.film().summed_volume_m3(), 0);
   EXPECT_EQ(sim.film().stored_texels(), 0u);  // dry tiles are let go
-  EXPECT_NEAR(sim.budget().evaporated_m3, start_m3, 1e-18);
+  EXPECT_NEAR(sim.budget().evaporated_m3, start_m3, 1e-20);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ TEST(FilmLayer, ABandCoversTheTexelCentresItSweeps) {
   // a vertical band from y = 8 mm down to 2 mm, 1.2 mm either side of x = 5 mm: centres
   // x in {4.5, 5.5} (|dx| <= 1.2: 3.5 and 6.5 are 1.5 away), y in (2, 8]: 2.5 ... 7.5 -> 6 rows
   const double laid = f.deposit_band(0.005, 0.008, 0.005, 0.002, 0.0012, 1e-3, 1.0);  // 1 mm
-  EXPECT_NEAR(laid, 12e-9, 12e-9 * 1e-7);  // texels are floats
+  EXPECT_NEAR(laid, 12e-9, 1e-20);
   int wet = 0;
   for (int j = 0; j < 10; ++j)
     for (int i = 0; i < 10; ++i) {
@@ -25,7 +25,7 @@ TEST(FilmLayer, ABandCoversTheTexelCentresItSweeps) {
       EXPECT_EQ(f.at(i, j) > 0, in) << i << "," << j;
       wet += f.at(i, j) > 0 ? 1 : 0;
       if (in) {
-        EXPECT_NEAR(f.at(i, j), 12e-9 / 12 / 1e-6, 1e-10);  // 1 uL a texel of 1 mm^2
+        EXPECT_NEAR(f.at(i, j), 1e-3, 1e-15);  // 1 uL a texel of 1 mm^2
       }
     }
   EXPECT_EQ(wet, 12);
@@ -61,7 +61,8 @@ TEST(FilmLayer, WaterIsMovedNeverMadeOrLost) {
     if (k % 50 == 0) out += f.evaporate(2e-7);
   }
   EXPECT_GT(in, 0);
-  EXPECT_NEAR(f.volume_m3(), in - out, 1e-12 * in);
+  EXPECT_NEAR(f.volume_m3(), in - out, 1e-14 * in);
+  EXPECT_EQ(f.volume_m3(), f.summed_volume_m3());
   out += f.evaporate(1.0);  // everything
   EXPECT_EQ(f.volume_m3(), 0);
   EXPECT_EQ(f.stored_texels(), 0u);

@@ -37,9 +37,7 @@ class Writer {
     std::memcpy(&bits, &v, 8);
     u64(bits);
   }
-  void f32(float v) {
-    std::uint32_t bits;
-    std::memcpy(&bits, &v, 4);
+  void u32(std::uint32_t bits) {
     for (int b = 0; b < 4; ++b) out_.push_back(static_cast<char>((bits >> (8 * b)) & 0xff));
   }
   void str(const std::string& s) {
@@ -71,16 +69,14 @@ class Reader {
     std::memcpy(&v, &bits, 8);
     return v;
   }
-  float f32() {
+  std::uint32_t u32() {
     need(4);
     std::uint32_t bits = 0;
     for (int b = 0; b < 4; ++b) {
       bits |= static_cast<std::uint32_t>(static_cast<unsigned char>(data_[pos_ + b])) << (8 * b);
     }
     pos_ += 4;
-    float v;
-    std::memcpy(&v, &bits, 4);
-    return v;
+    return bits;
   }
   std::string str() {
     const std::uint64_t n = u64();
@@ -159,7 +155,7 @@ void write_checkpoint(const std::string& path, const SimState& s, const std::str
   w.i64(s.film_rows);
   w.u64(s.film_tiles.size() / 2);
   for (std::int32_t t : s.film_tiles) w.i64(t);
-  for (float f : s.film_texels) w.f32(f);
+  for (const FilmLayer::Units u : s.film_texels) w.u32(u);
   w.u64(s.drops.size());
   for (const Droplet& d : s.drops) {
     w.u64(d.id);
@@ -219,7 +215,7 @@ SimState read_checkpoint(const std::string& path, const std::string& expected_ha
   s.film_tiles.resize(2 * tiles);
   for (std::int32_t& t : s.film_tiles) t = static_cast<std::int32_t>(r.i64());
   s.film_texels.resize(tiles * FilmLayer::kTileTexels);
-  for (float& f : s.film_texels) f = r.f32();
+  for (FilmLayer::Units& u : s.film_texels) u = r.u32();
   s.drops.resize(r.count(kDropBytes));
   for (Droplet& d : s.drops) {
     d.id = r.u64();

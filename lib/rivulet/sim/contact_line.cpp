@@ -49,20 +49,32 @@ double area_over_pi(double front, double rear, double half_width, double corner_
 }
 }  // namespace
 
+ShapeAngles shape_angles(double advancing_rad, double receding_rad, double mean_rad) {
+  ShapeAngles a;
+  a.advancing_rad = advancing_rad;
+  a.receding_rad = receding_rad;
+  a.mean_rad = mean_rad;
+  a.tan_half_mean = std::tan(0.5 * mean_rad);
+  a.advancing3 = advancing_rad * advancing_rad * advancing_rad;
+  a.receding3 = receding_rad * receding_rad * receding_rad;
+  a.corner_ca = corner_capillary_number(receding_rad);
+  a.band_lo = semi_axis(a.tan_half_mean, advancing_rad);
+  a.band_hi = semi_axis(a.tan_half_mean, std::max(receding_rad, 1e-3));
+  return a;
+}
+
 ContactLine running_shape(double capillary_number, double ux, double uy, const ShapeAngles& a) {
   ContactLine s;
   s.axis_x = ux;
   s.axis_y = uy;
   const double ca = std::max(0.0, capillary_number);
-  const double theta_r = a.receding_rad;
-  const double theta_f = std::cbrt(a.advancing_rad * a.advancing_rad * a.advancing_rad + 90 * ca);
-  const double floor3 = theta_r * theta_r * theta_r / 8;  // the rear keeps theta_r / 2 at least
-  const double theta_b = std::cbrt(std::max(theta_r * theta_r * theta_r - 90 * ca, floor3));
-  const double t_mean = std::tan(0.5 * a.mean_rad);
-  s.front = semi_axis(t_mean, theta_f);
-  s.rear = semi_axis(t_mean, theta_b);
+  const double theta_f = std::cbrt(a.advancing3 + 90 * ca);
+  const double floor3 = a.receding3 / 8;  // the rear keeps theta_r / 2 at least
+  const double theta_b = std::cbrt(std::max(a.receding3 - 90 * ca, floor3));
+  s.front = semi_axis(a.tan_half_mean, theta_f);
+  s.rear = semi_axis(a.tan_half_mean, theta_b);
   s.half_width = 1;
-  const double ca_c = corner_capillary_number(theta_r);
+  const double ca_c = a.corner_ca;
   if (ca > ca_c) {
     const double phi = std::max(corner_half_angle_rad(ca, ca_c), kMinCornerHalfAngleRad);
     s.corner_cot = std::cos(phi) / std::sin(phi);
@@ -73,9 +85,7 @@ ContactLine running_shape(double capillary_number, double ux, double uy, const S
 ContactLine resting_shape(const ContactLine& now, const ShapeAngles& a, double pinning,
                           double noise) {
   ContactLine t = now;
-  const double t_mean = std::tan(0.5 * a.mean_rad);
-  const double lo = semi_axis(t_mean, a.advancing_rad);
-  const double hi = semi_axis(t_mean, std::max(a.receding_rad, 1e-3));
+  const double lo = a.band_lo, hi = a.band_hi;
   const double p = std::clamp(pinning, 0.0, 1.0);
   const double band_lo = 1 - (1 - std::min(lo, 1.0)) * p, band_hi = 1 + (std::max(hi, 1.0) - 1) * p;
   // each end's angle follows from its semi-axis at the normalised scale

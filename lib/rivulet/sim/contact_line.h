@@ -41,10 +41,16 @@ struct ContactLine {
   }
 };
 
-/// What the shape law needs of the glass under the drop.
+/// What the shape law needs of the glass under the drop (shape_angles() fills the rest).
 struct ShapeAngles {
   double advancing_rad = 0, receding_rad = 0, mean_rad = 0;
+  double tan_half_mean = 0;              ///< tan(theta_mean / 2)
+  double advancing3 = 0, receding3 = 0;  ///< theta_a^3, theta_r^3
+  double corner_ca = 0;                  ///< Ca_c
+  double band_lo = 1, band_hi = 1;       ///< semi-axes at the advancing and receding angles
 };
+/// The angles of a glass, with what follows from them computed once.
+ShapeAngles shape_angles(double advancing_rad, double receding_rad, double mean_rad);
 
 /// The shape a drop running at capillary number Ca tends to (along its motion, unit ux, uy).
 ContactLine running_shape(double capillary_number, double ux, double uy, const ShapeAngles& a);

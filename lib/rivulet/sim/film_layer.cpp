@@ -15,8 +15,21 @@ FilmLayer::FilmLayer(double width_m, double height_m, double texel_m)
   dir_.assign(static_cast<std::size_t>(tile_cols_) * tile_rows_, -1);
 }
 
-float FilmLayer::at_point(double x_m, double y_m) const {
-  if (!(x_m >= 0) || !(y_m >= 0)) return 0.0f;
+namespace {
+/// Whole units for a thickness (rounded to nearest; none for a negative or NaN one).
+FilmLayer::Units to_units(double thickness_m) {
+  const double u = thickness_m / FilmLayer::kUnit_m + 0.5;
+  if (!(u >= 1)) return 0;
+  return u >= 4294967295.0 ? 4294967295u : static_cast<FilmLayer::Units>(u);
+}
+/// a + b, held at the largest count (4.29 mm of water: never reached by a film).
+FilmLayer::Units add_held(FilmLayer::Units a, FilmLayer::Units b) {
+  return a > 4294967295u - b ? 4294967295u : a + b;
+}
+}  // namespace
+
+double FilmLayer::at_point(double x_m, double y_m) const {
+  if (!(x_m >= 0) || !(y_m >= 0)) return 0.0;
   return at(static_cast<int>(x_m * inv_texel_), static_cast<int>(y_m * inv_texel_));
 }
 
@@ -52,7 +65,7 @@ std::int32_t FilmLayer::allocate(std::size_t tile) {
       data_.reserve(data_.capacity() +
                     std::max<std::size_t>(data_.capacity() / 8, 64 * kTileTexels));
     }
-    data_.resize(data_.size() + kTileTexels, 0.0f);
+    data_.resize(data_.size() + kTileTexels, 0u);
   }
   dir_[tile] = slot;
   return slot;
@@ -126,91 +139,95 @@ double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, doubl
     n += static_cast<std::size_t>(i1 - i0 + 1);
   });
   if (n == 0) return 0;
-  const double add_m =
-      std::min(thickness_m, max_volume_m3 / (static_cast<double>(n) * texel_area_m2()));
-  double laid = 0;
+  // rounded down where the drop's water limits it, so never more than it holds
+  const double limit = max_volume_m3 / (static_cast<double>(n) * texel_area_m2() * kUnit_m);
+  const double want = thickness_m / kUnit_m + 0.5;
+  const Units add = want < limit            ? to_units(thickness_m)
+                    : limit >= 4294967295.0 ? 4294967295u
+                                            : static_cast<Units>(limit);
+  if (add == 0) return 0;
+  std::uint64_t laid = 0;
   for (const Run& r : runs_) {
     for (int i = r.i0; i <= r.i1;) {
       const int tile_end = std::min(r.i1, (i / kTile) * kTile + kTile - 1);
       const std::size_t at = texel_for_write(i, r.j);  // may move data_: take its offset first
-      float* t = data_.data() + at;                    // one tile's stretch of the row
+      Units* t = data_.data() + at;                    // one tile's stretch of the row
       for (int k = 0; k <= tile_end - i; ++k) {
-        const float before = t[k];
-        t[k] = static_cast<float>(before + add_m);
-        laid += static_cast<double>(t[k]) - static_cast<double>(before);
+        const Units after = add_held(t[k], add);
+        laid += after - t[k];
+        t[k] = after;
       }
       i = tile_end + 1;
     }
   }
-  laid *= texel_area_m2();
-  total_m3_ += laid;
-  return laid;
+  total_units_ += laid;
+  return static_cast<double>(laid) * kUnit_m * texel_area_m2();
 }
 
 double FilmLayer::take_band(double x0, double y0, double x1, double y1, double half_width_m) {
-  if (cols_ == 0 || total_m3_ == 0) return 0;
-  double taken = 0;
+  if (cols_ == 0 || total_units_ == 0) return 0;
+  std::uint64_t taken = 0;
   for_band(x0, y0, x1, y1, half_width_m, [&](int j, int i0, int i1) {
     for (int i = i0; i <= i1;) {
       const int tile_end = std::min(i1, (i / kTile) * kTile + kTile - 1);
       const std::int32_t slot = dir_[tile_index(i, j)];
       if (slot >= 0) {
-        float* t = data_.data() + texel_offset(slot, i, j);
+        Units* t = data_.data() + texel_offset(slot, i, j);
         for (int k = 0; k <= tile_end - i; ++k) {
+          if (t[k] == 0) continue;  // most of what a drop runs onto is dry: no store
           taken += t[k];
-          t[k] = 0.0f;
+          t[k] = 0;
         }
       }
       i = tile_end + 1;
     }
   });
-  taken *= texel_area_m2();
-  total_m3_ -= taken;
-  return taken;
+  total_units_ -= taken;
+  return static_cast<double>(taken) * kUnit_m * texel_area_m2();
 }
 
 double FilmLayer::add_at(double x_m, double y_m, double volume_m3) {
   if (cols_ == 0 || !(x_m >= 0) || !(y_m >= 0) || !(volume_m3 > 0)) return 0;
   const int i = static_cast<int>(x_m * inv_texel_), j = static_cast<int>(y_m * inv_texel_);
   if (i >= cols_ || j >= rows_) return 0;
-  float& t = data_[texel_for_write(i, j)];
-  const float before = t;
-  t = static_cast<float>(before + volume_m3 / texel_area_m2());
-  const double added = (static_cast<double>(t) - before) * texel_area_m2();
-  total_m3_ += added;
-  return added;
+  Units& t = data_[texel_for_write(i, j)];
+  const Units after = add_held(t, to_units(volume_m3 / texel_area_m2()));
+  const std::uint64_t added = after - t;
+  t = after;
+  total_units_ += added;
+  return static_cast<double>(added) * kUnit_m * texel_area_m2();
 }
 
 double FilmLayer::add_everywhere(double thickness_m) {
-  if (!(thickness_m > 0)) return 0;
-  double added = 0;
+  const Units add = to_units(thickness_m);
+  if (add == 0) return 0;
+  std::uint64_t added = 0;
   for (int j = 0; j < rows_; ++j) {
     for (int i = 0; i < cols_; ++i) {
-      float& t = data_[texel_for_write(i, j)];
-      const float before = t;
-      t = static_cast<float>(before + thickness_m);
-      added += static_cast<double>(t) - before;
+      Units& t = data_[texel_for_write(i, j)];
+      const Units after = add_held(t, add);
+      added += after - t;
+      t = after;
     }
   }
-  added *= texel_area_m2();
-  total_m3_ += added;
-  return added;
+  total_units_ += added;
+  return static_cast<double>(added) * kUnit_m * texel_area_m2();
 }
 
-double FilmLayer::evaporate(double loss_m, float thin_m, std::vector<std::size_t>* thin) {
+double FilmLayer::evaporate(double loss_m, double thin_m, std::vector<std::size_t>* thin) {
   if (thin) thin->clear();
-  if (!(loss_m > 0) && !(thin && thin_m > 0)) return 0;
-  const float loss = loss_m > 0 ? static_cast<float>(loss_m) : 0.0f;
-  double lost = 0;
+  const Units loss = to_units(loss_m), thin_units = to_units(thin_m);
+  if (loss == 0 && !(thin && thin_units > 0)) return 0;
+  std::uint64_t lost = 0;
   for (std::size_t tile = 0; tile < dir_.size(); ++tile) {
     const std::int32_t slot = dir_[tile];
     if (slot < 0) continue;
-    float* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
-    double before_sum = 0, after_sum = 0;
-    float peak = 0;
-    for (int k = 0; k < kTileTexels; ++k) {
-      const float before = t[k];
-      const float after = before > loss ? before - loss : 0.0f;
+    Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+    std::uint64_t before_sum = 0, after_sum = 0;
+    Units peak = 0;
+    for (int k = 0; k < kTileTexels; ++k) {  // integer arithmetic: the compiler vectorises it
+      const Units before = t[k];
+      const Units after = before > loss ? before - loss : 0u;
       before_sum += before;
       after_sum += after;
       peak = std::max(peak, after);
@@ -220,38 +237,36 @@ double FilmLayer::evaporate(double loss_m, float thin_m, std::vector<std::size_t
     if (peak == 0) {
       dir_[tile] = -1;
       free_.push_back(slot);
-    } else if (thin && peak < thin_m) {
+    } else if (thin && peak < thin_units) {
       thin->push_back(tile);
     }
   }
-  lost *= texel_area_m2();
-  total_m3_ -= lost;
-  if (free_.size() == tile_key_.size()) total_m3_ = 0;  // dry: no rounding left over
-  return lost;
+  total_units_ -= lost;
+  return static_cast<double>(lost) * kUnit_m * texel_area_m2();
 }
 
 double FilmLayer::summed_volume_m3() const {
-  double sum = 0;
+  std::uint64_t sum = 0;
   for (const std::int32_t slot : dir_) {
     if (slot < 0) continue;
-    const float* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+    const Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
     for (int k = 0; k < kTileTexels; ++k) sum += t[k];
   }
-  return sum * texel_area_m2();
+  return static_cast<double>(sum) * kUnit_m * texel_area_m2();
 }
 
 std::size_t FilmLayer::wet_texels() const {
   std::size_t n = 0;
   for (const std::int32_t slot : dir_) {
     if (slot < 0) continue;
-    const float* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+    const Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
     for (int k = 0; k < kTileTexels; ++k) n += t[k] > 0 ? 1 : 0;
   }
   return n;
 }
 
 std::size_t FilmLayer::memory_bytes() const {
-  return data_.capacity() * sizeof(float) + dir_.capacity() * sizeof(std::int32_t) +
+  return data_.capacity() * sizeof(Units) + dir_.capacity() * sizeof(std::int32_t) +
          tile_key_.capacity() * sizeof(std::uint32_t) + free_.capacity() * sizeof(std::int32_t);
 }
 
@@ -274,31 +289,29 @@ FilmLayer::Tile FilmLayer::tile(std::size_t index) const {
           slot < 0 ? nullptr : data_.data() + static_cast<std::size_t>(slot) * kTileTexels};
 }
 
-void FilmLayer::set_tile(std::int32_t tile_col, std::int32_t tile_row, const float* texels) {
+void FilmLayer::set_tile(std::int32_t tile_col, std::int32_t tile_row, const Units* texels) {
   const std::size_t tile = static_cast<std::size_t>(tile_row) * tile_cols_ + tile_col;
   std::int32_t slot = dir_[tile];
   if (slot < 0) slot = allocate(tile);
-  float* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
-  double change = 0;
+  Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
   for (int k = 0; k < kTileTexels; ++k) {
-    change += static_cast<double>(texels[k]) - t[k];
+    total_units_ += texels[k];
+    total_units_ -= t[k];
     t[k] = texels[k];
   }
-  total_m3_ += change * texel_area_m2();
 }
 
 double FilmLayer::clear_tile(std::int32_t tile_col, std::int32_t tile_row) {
   const std::size_t tile = static_cast<std::size_t>(tile_row) * tile_cols_ + tile_col;
   const std::int32_t slot = dir_[tile];
   if (slot < 0) return 0;
-  float* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
-  double sum = 0;
+  const Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+  std::uint64_t sum = 0;
   for (int k = 0; k < kTileTexels; ++k) sum += t[k];
   dir_[tile] = -1;
   free_.push_back(slot);
-  sum *= texel_area_m2();
-  total_m3_ -= sum;
-  return sum;
+  total_units_ -= sum;
+  return static_cast<double>(sum) * kUnit_m * texel_area_m2();
 }
 
 }  // namespace rivulet::sim

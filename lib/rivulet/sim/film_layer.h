@@ -4,13 +4,14 @@
 /// condensation, as a thickness (metres) per texel of `texel_m` (<= 0.5 mm).
 ///
 /// Sparse: the pane is cut into tiles of kTile x kTile texels and only tiles that hold water are
-/// stored (one float per texel, 256 bytes a tile, plus 4 bytes of directory per tile of the pane),
-/// so memory follows the wet area. A 2-D structure of sim's own: OpenVDB's trees are 3-D and a
-/// one-texel-thick film would use one voxel layer of every 8x8x8 leaf.
+/// stored (one 32-bit count of picometres per texel, up to 4.29 mm; 256 bytes a tile, plus 4 bytes
+/// of directory per tile of the pane), so memory follows the wet area. A 2-D structure of sim's
+/// own: OpenVDB's trees are 3-D and a one-texel-thick film would use one voxel layer of every 8x8x8
+/// leaf.
 ///
 /// Texel (i, j) covers x in [i t, (i+1) t), y in [j t, (j+1) t): j = 0 is the BOTTOM row (y up,
-/// as the pane). Every change returns the volume it really moved, worked out from the stored
-/// floats, so the water bookkeeping stays closed to double rounding.
+/// as the pane). Thicknesses are whole picometres, so every change moves an exact number of them:
+/// what a change returns is what the film gained or lost, and the water bookkeeping stays closed.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +24,8 @@ class FilmLayer {
  public:
   static constexpr int kTile = 8;
   static constexpr int kTileTexels = kTile * kTile;
+  using Units = std::uint32_t;              ///< a texel's thickness in kUnit_m
+  static constexpr double kUnit_m = 1e-12;  ///< one picometre
 
   FilmLayer() = default;
   /// A dry film over a pane of width x height at texels of `texel_m` (the last column and row
@@ -36,13 +39,13 @@ class FilmLayer {
   bool empty() const { return cols_ == 0; }
 
   /// Thickness of texel (i, j) (0 outside the film or where no tile is stored).
-  float at(int i, int j) const {
-    if (i < 0 || j < 0 || i >= cols_ || j >= rows_) return 0.0f;
+  double at(int i, int j) const {
+    if (i < 0 || j < 0 || i >= cols_ || j >= rows_) return 0.0;
     const std::int32_t slot = dir_[tile_index(i, j)];
-    return slot < 0 ? 0.0f : data_[texel_offset(slot, i, j)];
+    return slot < 0 ? 0.0 : data_[texel_offset(slot, i, j)] * kUnit_m;
   }
   /// Thickness of the texel holding pane point (x, y).
-  float at_point(double x_m, double y_m) const;
+  double at_point(double x_m, double y_m) const;
   /// Thickness interpolated bilinearly between texel centres, and its gradient (1/m).
   double sample(double x_m, double y_m, double* d_dx = nullptr, double* d_dy = nullptr) const;
 
@@ -61,11 +64,11 @@ class FilmLayer {
   /// Thins every texel by `loss_m` (not below 0) and drops tiles left dry; returns the volume
   /// removed. With `thin`, also lists the tiles (directory indices) whose thickest texel is then
   /// below `thin_m`.
-  double evaporate(double loss_m, float thin_m = 0, std::vector<std::size_t>* thin = nullptr);
+  double evaporate(double loss_m, double thin_m = 0, std::vector<std::size_t>* thin = nullptr);
 
-  /// Total water (m^3): the running sum of every change (what the changes returned).
-  double volume_m3() const { return total_m3_; }
-  /// Total water (m^3) summed over the texels, in tile order (equal to volume_m3() to rounding).
+  /// Total water (m^3).
+  double volume_m3() const { return static_cast<double>(total_units_) * kUnit_m * texel_area_m2(); }
+  /// Total water (m^3) summed over the texels (equal to volume_m3(): a check).
   double summed_volume_m3() const;
   /// Texels holding water, texels stored, and the bytes the film takes (tiles and directory).
   std::size_t wet_texels() const;
@@ -76,14 +79,14 @@ class FilmLayer {
   /// its texels (row-major, row 0 at the bottom).
   struct Tile {
     std::int32_t tile_col = 0, tile_row = 0;
-    const float* texels = nullptr;
+    const Units* texels = nullptr;
   };
   /// The stored tiles in tile order (row by row from the bottom).
   std::vector<Tile> tiles() const;
   /// The stored tile at directory index `index` (texels null when none is stored there).
   Tile tile(std::size_t index) const;
   /// Replaces tile (tile_col, tile_row) with `texels` (kTileTexels values).
-  void set_tile(std::int32_t tile_col, std::int32_t tile_row, const float* texels);
+  void set_tile(std::int32_t tile_col, std::int32_t tile_row, const Units* texels);
   int tile_cols() const { return tile_cols_; }
   int tile_rows() const { return tile_rows_; }
   /// Removes tile (tile_col, tile_row) and returns its water (m^3).
@@ -106,14 +109,14 @@ class FilmLayer {
   int cols_ = 0, rows_ = 0, tile_cols_ = 0, tile_rows_ = 0;
   double width_m_ = 0, height_m_ = 0, texel_m_ = 0, inv_texel_ = 0;
   std::vector<std::int32_t> dir_;        ///< per tile of the pane: its slot, or -1
-  std::vector<float> data_;              ///< kTileTexels floats per slot
+  std::vector<Units> data_;              ///< kTileTexels per slot
   std::vector<std::uint32_t> tile_key_;  ///< per slot: its tile index (free slots keep theirs)
   std::vector<std::int32_t> free_;       ///< slots to reuse
   struct Run {
     int j, i0, i1;
   };
-  std::vector<Run> runs_;  ///< the rows of the band being written
-  double total_m3_ = 0;
+  std::vector<Run> runs_;          ///< the rows of the band being written
+  std::uint64_t total_units_ = 0;  ///< sum of every texel
 };
 
 }  // namespace rivulet::sim

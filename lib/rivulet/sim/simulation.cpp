@@ -28,6 +28,7 @@ namespace {
 constexpr double kDeg = kPi / 180.0;
 constexpr std::uint8_t kPath = 1, kTiny = 2, kDetached = 4, kMoved = 8;
 constexpr std::size_t kParallelGrain = 2048, kBlock = 16384;
+constexpr int kFilmFrames = 4;
 
 SurfaceGrid make_grid(const SimParams& p) {
   int cols = p.surface.grid_cols, rows = p.surface.grid_rows;
@@ -97,7 +98,9 @@ void Simulation::advance_to(std::int64_t frame) {
 void Simulation::step_frame() {
   const std::int64_t frame = state_.frame + 1;
   for (int s = 0; s < params_.time.substeps; ++s) substep(frame, s);
-  evaporate_film(1.0 / params_.time.fps);
+  // the film thins slowly (10 um in a minute and a half): every kFilmFrames frames is enough,
+  // on absolute frame numbers so that a resumed run keeps the schedule
+  if (frame % kFilmFrames == 0) evaporate_film(kFilmFrames / params_.time.fps);
   state_.frame = frame;
 }
 
@@ -343,11 +346,10 @@ void Simulation::decide_heading(Droplet& d, double radius_m) {
 // rear corner, resting ones relax toward round within the pinning band; at the line's own rate.
 void Simulation::update_shape(Droplet& d, const SurfaceProps& p, double a, double speed) {
   const SurfaceParams& sp = params_.surface;
-  const ShapeAngles angles{p.advancing_rad, p.receding_rad, p.mean_rad};
   const ContactLine target =
       d.moving && speed > 0 ? running_shape(kWaterViscosity_Pa_s * speed / kWaterSurfaceTension_N_m,
-                                            d.vx_m_s / speed, d.vy_m_s / speed, angles)
-                            : resting_shape(d.shape, angles, sp.shape_pinning, sp.shape_noise);
+                                            d.vx_m_s / speed, d.vy_m_s / speed, p.shape)
+                            : resting_shape(d.shape, p.shape, sp.shape_pinning, sp.shape_noise);
   const double tau = shape_relax_time_s(a, p.mean_rad, sp.friction_beta);
   relax_toward(d.shape, target, dt_ / (tau + dt_));
 }
@@ -388,7 +390,7 @@ void Simulation::bead_film() {
       sx += v * (t.tile_col * n + k % n + 0.5);
       sy += v * (t.tile_row * n + k / n + 0.5);
     }
-    if (sum * area < params_.retire.min_volume_m3) continue;
+    if (sum * FilmLayer::kUnit_m * area < params_.retire.min_volume_m3) continue;
     const double x = sx / sum * texel, y = sy / sum * texel;
     if (!on_pane(x, y)) continue;
     const double volume = film_.clear_tile(t.tile_col, t.tile_row);
@@ -418,8 +420,7 @@ void Simulation::merge_and_compact() {
 // The film's evaporation over dt, and the beading of the tiles it leaves thin.
 void Simulation::evaporate_film(double dt) {
   const double loss_m = film_evaporation_kg_m2_s(evap_drive_) * dt / kWaterDensity_kg_m3;
-  state_.budget.evaporated_m3 +=
-      film_.evaporate(loss_m, static_cast<float>(params_.surface.film_bead_m), &thin_tiles_);
+  state_.budget.evaporated_m3 += film_.evaporate(loss_m, params_.surface.film_bead_m, &thin_tiles_);
   bead_film();
 }
 

@@ -40,8 +40,8 @@ struct SimState {
   std::vector<Droplet> drops;
   /// The fine film (filled by snapshot()): its texel grid and its stored tiles in tile order.
   int film_cols = 0, film_rows = 0;
-  std::vector<std::int32_t> film_tiles;  ///< tile column, tile row of each stored tile
-  std::vector<float> film_texels;        ///< FilmLayer::kTileTexels per stored tile
+  std::vector<std::int32_t> film_tiles;       ///< tile column, tile row of each stored tile
+  std::vector<FilmLayer::Units> film_texels;  ///< FilmLayer::kTileTexels per stored tile
 };
 
 /// Per-frame figures (the --json summary).

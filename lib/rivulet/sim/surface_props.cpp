@@ -33,6 +33,7 @@ SurfaceProps surface_props(const SurfaceParams& s, double affinity) {
   p.sin_half = std::sin(0.5 * p.mean_rad);
   p.evap_shape = hu_larson_shape(p.mean_rad);
   p.pearl_speed_m_s = pearling_speed_m_s(p.receding_rad);
+  p.shape = shape_angles(p.advancing_rad, p.receding_rad, p.mean_rad);
   return p;
 }
 

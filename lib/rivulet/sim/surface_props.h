@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "rivulet/sim/contact_line.h"
 #include "rivulet/sim/map2d.h"
 #include "rivulet/sim/params.h"
 #include "rivulet/sim/surface_grid.h"
@@ -30,6 +31,7 @@ struct SurfaceProps {
   double sin_half = 0;         ///< sin(theta/2) at the mean angle (puddle height, puddle.h)
   double evap_shape = 0;       ///< Hu & Larson's 0.27 theta^2 + 1.30 at the mean angle
   double pearl_speed_m_s = 0;  ///< pearling onset (pearling.h: Ca_p = 2 theta_r^3 / 90)
+  ShapeAngles shape;           ///< the contact-line shape law's angles (contact_line.h)
 };
 
 /// Properties for a given affinity.
