@@ -23,7 +23,7 @@ struct Scene : bench::DropScene {
   explicit Scene(int n) : DropScene(n) {}
   // As the sim does per frame: a new height field, the AOV planes' memory reused.
   void rasterise(field::AovFrame& frame) const {
-    const field::HeightField h(drops, &grid);
+    const field::HeightField h(drops, &film);
     field::rasterise_aovs(h, &grid, raster, options, frame);
   }
 };

@@ -32,7 +32,7 @@ void BM_BuildLevelSet(benchmark::State& state) {
   o.glass_thickness_m = scene.header.glass_thickness_m;
   std::size_t active = 0;
   for (auto _ : state) {
-    const field::HeightField h(scene.drops, &scene.grid);
+    const field::HeightField h(scene.drops, nullptr);
     const io::DropletGrids g = io::build_droplet_grids(h, o);
     active = g.droplets->activeVoxelCount();
     benchmark::DoNotOptimize(active);
@@ -45,7 +45,7 @@ void BM_WriteVdb(benchmark::State& state) {
   io::VdbOptions o;
   o.voxel_m = voxel_m(state);
   for (auto _ : state) {
-    const field::HeightField h(scene.drops, &scene.grid);
+    const field::HeightField h(scene.drops, nullptr);
     io::write_vdb(out_path(), h, scene.header, o);
   }
 }

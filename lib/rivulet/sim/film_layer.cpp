@@ -56,26 +56,23 @@ std::int32_t FilmLayer::allocate(std::size_t tile) {
   if (!free_.empty()) {
     slot = free_.back();
     free_.pop_back();
-    std::fill_n(data_.begin() + static_cast<std::ptrdiff_t>(slot) * kTileTexels, kTileTexels, 0.0f);
+    std::fill_n(tile_data(slot), kTileTexels, 0u);
     tile_key_[static_cast<std::size_t>(slot)] = static_cast<std::uint32_t>(tile);
   } else {
     slot = static_cast<std::int32_t>(tile_key_.size());
     tile_key_.push_back(static_cast<std::uint32_t>(tile));
-    if (data_.size() + kTileTexels > data_.capacity()) {  // grow by an eighth, not double
-      data_.reserve(data_.capacity() +
-                    std::max<std::size_t>(data_.capacity() / 8, 64 * kTileTexels));
-    }
-    data_.resize(data_.size() + kTileTexels, 0u);
+    if (slot % kChunkTiles == 0)
+      chunks_.emplace_back(static_cast<std::size_t>(kChunkTiles) * kTileTexels, 0u);
   }
   dir_[tile] = slot;
   return slot;
 }
 
-std::size_t FilmLayer::texel_for_write(int i, int j) {
+FilmLayer::Units* FilmLayer::texel_for_write(int i, int j) {
   const std::size_t tile = tile_index(i, j);
   std::int32_t slot = dir_[tile];
   if (slot < 0) slot = allocate(tile);
-  return texel_offset(slot, i, j);
+  return tile_data(slot) + texel_in_tile(i, j);
 }
 
 template <class F>
@@ -150,8 +147,7 @@ double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, doubl
   for (const Run& r : runs_) {
     for (int i = r.i0; i <= r.i1;) {
       const int tile_end = std::min(r.i1, (i / kTile) * kTile + kTile - 1);
-      const std::size_t at = texel_for_write(i, r.j);  // may move data_: take its offset first
-      Units* t = data_.data() + at;                    // one tile's stretch of the row
+      Units* t = texel_for_write(i, r.j);  // one tile's stretch of the row
       for (int k = 0; k <= tile_end - i; ++k) {
         const Units after = add_held(t[k], add);
         laid += after - t[k];
@@ -172,7 +168,7 @@ double FilmLayer::take_band(double x0, double y0, double x1, double y1, double h
       const int tile_end = std::min(i1, (i / kTile) * kTile + kTile - 1);
       const std::int32_t slot = dir_[tile_index(i, j)];
       if (slot >= 0) {
-        Units* t = data_.data() + texel_offset(slot, i, j);
+        Units* t = tile_data(slot) + texel_in_tile(i, j);
         for (int k = 0; k <= tile_end - i; ++k) {
           if (t[k] == 0) continue;  // most of what a drop runs onto is dry: no store
           taken += t[k];
@@ -190,7 +186,7 @@ double FilmLayer::add_at(double x_m, double y_m, double volume_m3) {
   if (cols_ == 0 || !(x_m >= 0) || !(y_m >= 0) || !(volume_m3 > 0)) return 0;
   const int i = static_cast<int>(x_m * inv_texel_), j = static_cast<int>(y_m * inv_texel_);
   if (i >= cols_ || j >= rows_) return 0;
-  Units& t = data_[texel_for_write(i, j)];
+  Units& t = *texel_for_write(i, j);
   const Units after = add_held(t, to_units(volume_m3 / texel_area_m2()));
   const std::uint64_t added = after - t;
   t = after;
@@ -204,7 +200,7 @@ double FilmLayer::add_everywhere(double thickness_m) {
   std::uint64_t added = 0;
   for (int j = 0; j < rows_; ++j) {
     for (int i = 0; i < cols_; ++i) {
-      Units& t = data_[texel_for_write(i, j)];
+      Units& t = *texel_for_write(i, j);
       const Units after = add_held(t, add);
       added += after - t;
       t = after;
@@ -222,7 +218,7 @@ double FilmLayer::evaporate(double loss_m, double thin_m, std::vector<std::size_
   for (std::size_t tile = 0; tile < dir_.size(); ++tile) {
     const std::int32_t slot = dir_[tile];
     if (slot < 0) continue;
-    Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+    Units* t = tile_data(slot);
     std::uint64_t before_sum = 0, after_sum = 0;
     Units peak = 0;
     for (int k = 0; k < kTileTexels; ++k) {  // integer arithmetic: the compiler vectorises it
@@ -249,7 +245,7 @@ double FilmLayer::summed_volume_m3() const {
   std::uint64_t sum = 0;
   for (const std::int32_t slot : dir_) {
     if (slot < 0) continue;
-    const Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+    const Units* t = tile_data(slot);
     for (int k = 0; k < kTileTexels; ++k) sum += t[k];
   }
   return static_cast<double>(sum) * kUnit_m * texel_area_m2();
@@ -259,15 +255,16 @@ std::size_t FilmLayer::wet_texels() const {
   std::size_t n = 0;
   for (const std::int32_t slot : dir_) {
     if (slot < 0) continue;
-    const Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+    const Units* t = tile_data(slot);
     for (int k = 0; k < kTileTexels; ++k) n += t[k] > 0 ? 1 : 0;
   }
   return n;
 }
 
 std::size_t FilmLayer::memory_bytes() const {
-  return data_.capacity() * sizeof(Units) + dir_.capacity() * sizeof(std::int32_t) +
-         tile_key_.capacity() * sizeof(std::uint32_t) + free_.capacity() * sizeof(std::int32_t);
+  return chunks_.size() * kChunkTiles * kTileTexels * sizeof(Units) +
+         dir_.capacity() * sizeof(std::int32_t) + tile_key_.capacity() * sizeof(std::uint32_t) +
+         free_.capacity() * sizeof(std::int32_t);
 }
 
 std::vector<FilmLayer::Tile> FilmLayer::tiles() const {
@@ -276,8 +273,7 @@ std::vector<FilmLayer::Tile> FilmLayer::tiles() const {
     const std::int32_t slot = dir_[tile];
     if (slot < 0) continue;
     out.push_back({static_cast<std::int32_t>(tile % tile_cols_),
-                   static_cast<std::int32_t>(tile / tile_cols_),
-                   data_.data() + static_cast<std::size_t>(slot) * kTileTexels});
+                   static_cast<std::int32_t>(tile / tile_cols_), tile_data(slot)});
   }
   return out;
 }
@@ -285,15 +281,14 @@ std::vector<FilmLayer::Tile> FilmLayer::tiles() const {
 FilmLayer::Tile FilmLayer::tile(std::size_t index) const {
   const std::int32_t slot = dir_[index];
   return {static_cast<std::int32_t>(index % tile_cols_),
-          static_cast<std::int32_t>(index / tile_cols_),
-          slot < 0 ? nullptr : data_.data() + static_cast<std::size_t>(slot) * kTileTexels};
+          static_cast<std::int32_t>(index / tile_cols_), slot < 0 ? nullptr : tile_data(slot)};
 }
 
 void FilmLayer::set_tile(std::int32_t tile_col, std::int32_t tile_row, const Units* texels) {
   const std::size_t tile = static_cast<std::size_t>(tile_row) * tile_cols_ + tile_col;
   std::int32_t slot = dir_[tile];
   if (slot < 0) slot = allocate(tile);
-  Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+  Units* t = tile_data(slot);
   for (int k = 0; k < kTileTexels; ++k) {
     total_units_ += texels[k];
     total_units_ -= t[k];
@@ -305,7 +300,7 @@ double FilmLayer::clear_tile(std::int32_t tile_col, std::int32_t tile_row) {
   const std::size_t tile = static_cast<std::size_t>(tile_row) * tile_cols_ + tile_col;
   const std::int32_t slot = dir_[tile];
   if (slot < 0) return 0;
-  const Units* t = data_.data() + static_cast<std::size_t>(slot) * kTileTexels;
+  const Units* t = tile_data(slot);
   std::uint64_t sum = 0;
   for (int k = 0; k < kTileTexels; ++k) sum += t[k];
   dir_[tile] = -1;

@@ -42,7 +42,7 @@ class FilmLayer {
   double at(int i, int j) const {
     if (i < 0 || j < 0 || i >= cols_ || j >= rows_) return 0.0;
     const std::int32_t slot = dir_[tile_index(i, j)];
-    return slot < 0 ? 0.0 : data_[texel_offset(slot, i, j)] * kUnit_m;
+    return slot < 0 ? 0.0 : tile_data(slot)[texel_in_tile(i, j)] * kUnit_m;
   }
   /// Thickness of the texel holding pane point (x, y).
   double at_point(double x_m, double y_m) const;
@@ -96,11 +96,17 @@ class FilmLayer {
   std::size_t tile_index(int i, int j) const {
     return static_cast<std::size_t>(j / kTile) * tile_cols_ + i / kTile;
   }
-  static std::size_t texel_offset(std::int32_t slot, int i, int j) {
-    return static_cast<std::size_t>(slot) * kTileTexels + (j % kTile) * kTile + i % kTile;
+  static int texel_in_tile(int i, int j) { return (j % kTile) * kTile + i % kTile; }
+  Units* tile_data(std::int32_t slot) {
+    return chunks_[static_cast<std::size_t>(slot / kChunkTiles)].data() +
+           static_cast<std::size_t>(slot % kChunkTiles) * kTileTexels;
   }
-  /// Offset into data_ of texel (i, j), its tile stored first if it was not.
-  std::size_t texel_for_write(int i, int j);
+  const Units* tile_data(std::int32_t slot) const {
+    return chunks_[static_cast<std::size_t>(slot / kChunkTiles)].data() +
+           static_cast<std::size_t>(slot % kChunkTiles) * kTileTexels;
+  }
+  /// Texel (i, j), its tile stored first if it was not.
+  Units* texel_for_write(int i, int j);
   std::int32_t allocate(std::size_t tile);
   /// Calls f(j, i0, i1) for each row j whose texels i0..i1 have their centres in the band.
   template <class F>
@@ -108,8 +114,11 @@ class FilmLayer {
 
   int cols_ = 0, rows_ = 0, tile_cols_ = 0, tile_rows_ = 0;
   double width_m_ = 0, height_m_ = 0, texel_m_ = 0, inv_texel_ = 0;
-  std::vector<std::int32_t> dir_;        ///< per tile of the pane: its slot, or -1
-  std::vector<Units> data_;              ///< kTileTexels per slot
+  std::vector<std::int32_t> dir_;  ///< per tile of the pane: its slot, or -1
+  /// Tiles are kept in chunks of kChunkTiles that never move (a growing vector would copy the
+  /// whole film, and fault in fresh pages, each time it grew).
+  static constexpr int kChunkTiles = 1024;
+  std::vector<std::vector<Units>> chunks_;
   std::vector<std::uint32_t> tile_key_;  ///< per slot: its tile index (free slots keep theirs)
   std::vector<std::int32_t> free_;       ///< slots to reuse
   struct Run {
