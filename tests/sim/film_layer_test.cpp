@@ -14,22 +14,25 @@ namespace {
 
 TEST(FilmLayer, ABandCoversTheTexelCentresItSweeps) {
   FilmLayer f(0.01, 0.01, 0.001);  // 10 x 10 texels of 1 mm, centres at 0.5, 1.5, ... mm
-  // a vertical band from y = 8 mm down to 2 mm, 1.2 mm either side of x = 5 mm: centres
-  // x in {4.5, 5.5} (|dx| <= 1.2: 3.5 and 6.5 are 1.5 away), y in (2, 8]: 2.5 ... 7.5 -> 6 rows
+  // a vertical band from y = 8 mm down to 2 mm, begun a texel back (9 mm), 1.2 mm either side
+  // of x = 5 mm: centres x in {4.5, 5.5} (|dx| <= 1.2: 3.5 and 6.5 are 1.5 away), y in (2, 9]:
+  // 2.5 ... 8.5 -> 7 rows
   const double laid = f.deposit_band(0.005, 0.008, 0.005, 0.002, 0.0012, 1e-3, 1.0);  // 1 mm
-  EXPECT_NEAR(laid, 12e-9, 1e-20);
+  EXPECT_NEAR(laid, 14e-9, 1e-20);
   int wet = 0;
   for (int j = 0; j < 10; ++j)
     for (int i = 0; i < 10; ++i) {
-      const bool in = (i == 4 || i == 5) && j >= 2 && j <= 7;
+      const bool in = (i == 4 || i == 5) && j >= 2 && j <= 8;
       EXPECT_EQ(f.at(i, j) > 0, in) << i << "," << j;
       wet += f.at(i, j) > 0 ? 1 : 0;
       if (in) {
         EXPECT_NEAR(f.at(i, j), 1e-3, 1e-15);  // 1 uL a texel of 1 mm^2
       }
     }
-  EXPECT_EQ(wet, 12);
-  EXPECT_EQ(f.wet_texels(), 12u);
+  EXPECT_EQ(wet, 14);
+  EXPECT_EQ(f.wet_texels(), 14u);
+  // laid again over it: already that thick, nothing more
+  EXPECT_EQ(f.deposit_band(0.005, 0.008, 0.005, 0.002, 0.0012, 1e-3, 1.0), 0.0);
 }
 
 TEST(FilmLayer, ConsecutiveSegmentsOfAPathCoverEachTexelOnce) {

@@ -129,9 +129,13 @@ void FilmLayer::for_band(double x0, double y0, double x1, double y1, double half
 double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
                                double thickness_m, double max_volume_m3) {
   if (!(thickness_m > 0) || !(max_volume_m3 > 0) || cols_ == 0) return 0;
+  // begun a texel back, so that where a path turns or jumps (a merge) no row is left out
+  const double length = std::hypot(x1 - x0, y1 - y0);
+  if (!(length > 0)) return 0;
+  const double bx = x0 - (x1 - x0) / length * texel_m_, by = y0 - (y1 - y0) / length * texel_m_;
   runs_.clear();
   std::size_t n = 0;
-  for_band(x0, y0, x1, y1, half_width_m, [&](int j, int i0, int i1) {
+  for_band(bx, by, x1, y1, half_width_m, [&](int j, int i0, int i1) {
     runs_.push_back({j, i0, i1});
     n += static_cast<std::size_t>(i1 - i0 + 1);
   });
@@ -147,11 +151,11 @@ double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, doubl
   for (const Run& r : runs_) {
     for (int i = r.i0; i <= r.i1;) {
       const int tile_end = std::min(r.i1, (i / kTile) * kTile + kTile - 1);
-      Units* t = texel_for_write(i, r.j);  // one tile's stretch of the row
-      for (int k = 0; k <= tile_end - i; ++k) {
-        const Units after = add_held(t[k], add);
-        laid += after - t[k];
-        t[k] = after;
+      Units* t = texel_for_write(i, r.j);        // one tile's stretch of the row
+      for (int k = 0; k <= tile_end - i; ++k) {  // a film that thick, or what was there
+        if (t[k] >= add) continue;
+        laid += add - t[k];
+        t[k] = add;
       }
       i = tile_end + 1;
     }

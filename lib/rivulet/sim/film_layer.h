@@ -49,9 +49,9 @@ class FilmLayer {
   /// Thickness interpolated bilinearly between texel centres, and its gradient (1/m).
   double sample(double x_m, double y_m, double* d_dx = nullptr, double* d_dy = nullptr) const;
 
-  /// Lays `thickness_m` on each texel whose centre lies in the band a segment from (x0, y0) to
-  /// (x1, y1) sweeps at half-width `half_width_m` (half-open along the segment, so consecutive
-  /// segments of a path cover each texel once), or less, evenly, where that would be more than
+  /// Makes each texel whose centre lies in the band a segment from (x0, y0) to (x1, y1) sweeps
+  /// at half-width `half_width_m` (begun a texel before (x0, y0), so the bands of a turning path
+  /// leave no gap) at least `thickness_m` thick, or less where that would lay more than
   /// `max_volume_m3`. Returns the volume laid.
   double deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
                       double thickness_m, double max_volume_m3);

@@ -14,7 +14,6 @@
 #include "rivulet/sim/detachment.h"
 #include "rivulet/sim/evaporation.h"
 #include "rivulet/sim/friction.h"
-#include "rivulet/sim/grid_walk.h"
 #include "rivulet/sim/meander.h"
 #include "rivulet/sim/pinning.h"
 #include "rivulet/sim/puddle.h"
@@ -368,7 +367,7 @@ void Simulation::wet_path(std::size_t i) {
   const double w = 2 * half_w;
   KanedaParams k = kaneda_;
   k.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * w * w;
-  const double factor = field_.at(x0, y0).factor;
+  const double factor = field_.affinity_smooth(x0, y0) / kReferenceAffinity;  // no cell edges
   const double left_m3 =
       remaining_mass_kg(kWaterDensity_kg_m3 * d.volume_m3, factor, k) / kWaterDensity_kg_m3;
   const double laid =
