@@ -28,18 +28,14 @@ std::uint64_t fnv1a(const std::string& bytes) {
 
 class Writer {
  public:
-  void u64(std::uint64_t v) {
-    for (int b = 0; b < 8; ++b) out_.push_back(static_cast<char>((v >> (8 * b)) & 0xff));
-  }
+  void u64(std::uint64_t v) { put(v); }
   void i64(std::int64_t v) { u64(static_cast<std::uint64_t>(v)); }
   void f64(double v) {
     std::uint64_t bits;
     std::memcpy(&bits, &v, 8);
     u64(bits);
   }
-  void u32(std::uint32_t bits) {
-    for (int b = 0; b < 4; ++b) out_.push_back(static_cast<char>((bits >> (8 * b)) & 0xff));
-  }
+  void u32(std::uint32_t v) { put(v); }
   void str(const std::string& s) {
     u64(s.size());
     out_ += s;
@@ -47,21 +43,18 @@ class Writer {
   std::string& bytes() { return out_; }
 
  private:
+  template <class T>  // little-endian, whatever the machine
+  void put(T v) {
+    for (std::size_t b = 0; b < sizeof(T); ++b)
+      out_.push_back(static_cast<char>((v >> (8 * b)) & 0xff));
+  }
   std::string out_;
 };
 
 class Reader {
  public:
   Reader(const std::string& data, const std::string& path) : data_(data), path_(path) {}
-  std::uint64_t u64() {
-    need(8);
-    std::uint64_t v = 0;
-    for (int b = 0; b < 8; ++b) {
-      v |= static_cast<std::uint64_t>(static_cast<unsigned char>(data_[pos_ + b])) << (8 * b);
-    }
-    pos_ += 8;
-    return v;
-  }
+  std::uint64_t u64() { return get<std::uint64_t>(); }
   std::int64_t i64() { return static_cast<std::int64_t>(u64()); }
   double f64() {
     const std::uint64_t bits = u64();
@@ -69,15 +62,7 @@ class Reader {
     std::memcpy(&v, &bits, 8);
     return v;
   }
-  std::uint32_t u32() {
-    need(4);
-    std::uint32_t bits = 0;
-    for (int b = 0; b < 4; ++b) {
-      bits |= static_cast<std::uint32_t>(static_cast<unsigned char>(data_[pos_ + b])) << (8 * b);
-    }
-    pos_ += 4;
-    return bits;
-  }
+  std::uint32_t u32() { return get<std::uint32_t>(); }
   std::string str() {
     const std::uint64_t n = u64();
     need(n);
@@ -97,6 +82,15 @@ class Reader {
   std::size_t pos() const { return pos_; }
 
  private:
+  template <class T>  // little-endian, whatever the machine
+  T get() {
+    need(sizeof(T));
+    T v = 0;
+    for (std::size_t b = 0; b < sizeof(T); ++b)
+      v |= static_cast<T>(static_cast<unsigned char>(data_[pos_ + b])) << (8 * b);
+    pos_ += sizeof(T);
+    return v;
+  }
   void need(std::uint64_t n) const {
     if (n > data_.size() - pos_) throw IoError(path_ + ": checkpoint is truncated or damaged");
   }
