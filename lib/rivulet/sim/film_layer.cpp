@@ -88,6 +88,8 @@ void FilmLayer::for_band(double x0, double y0, double x1, double y1, double half
   const int j_begin = std::max(0, static_cast<int>(std::ceil(y_lo * inv_texel_ - 0.5)));
   const int j_end = std::min(rows_ - 1, static_cast<int>(std::floor(y_hi * inv_texel_ - 0.5)));
   const double x_lo_box = std::min(x0, x1) - ex, x_hi_box = std::max(x0, x1) + ex;
+  const bool along_x = std::abs(ux) > 1e-12, along_y = std::abs(uy) > 1e-12;
+  const double inv_ux = along_x ? 1.0 / ux : 0.0, inv_uy = along_y ? 1.0 / uy : 0.0;
   for (int j = j_begin; j <= j_end; ++j) {
     const double ry = (j + 0.5) * texel_m_ - y0;
     // inside: 0 <= t < L and |s| <= hw, t = rx ux + ry uy, s = ry ux - rx uy (the exact test,
@@ -98,14 +100,14 @@ void FilmLayer::for_band(double x0, double y0, double x1, double y1, double half
       return t >= 0 && t < length && s >= -hw && s <= hw;
     };
     double lo = x_lo_box - x0, hi = x_hi_box - x0;
-    if (std::abs(ux) > 1e-12) {
-      double a = -ry * uy / ux, b = (length - ry * uy) / ux;
+    if (along_x) {
+      double a = -ry * uy * inv_ux, b = (length - ry * uy) * inv_ux;
       if (a > b) std::swap(a, b);
       lo = std::max(lo, a);
       hi = std::min(hi, b);
     }
-    if (std::abs(uy) > 1e-12) {
-      double a = (ry * ux - hw) / uy, b = (ry * ux + hw) / uy;
+    if (along_y) {
+      double a = (ry * ux - hw) * inv_uy, b = (ry * ux + hw) * inv_uy;
       if (a > b) std::swap(a, b);
       lo = std::max(lo, a);
       hi = std::min(hi, b);
@@ -126,19 +128,27 @@ void FilmLayer::for_band(double x0, double y0, double x1, double y1, double half
   }
 }
 
-double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
-                               double thickness_m, double max_volume_m3) {
-  if (!(thickness_m > 0) || !(max_volume_m3 > 0) || cols_ == 0) return 0;
+std::size_t FilmLayer::band_runs(double x0, double y0, double x1, double y1, double half_width_m) {
+  runs_.clear();
   // begun a texel back, so that where a path turns or jumps (a merge) no row is left out
   const double length = std::hypot(x1 - x0, y1 - y0);
-  if (!(length > 0)) return 0;
-  const double bx = x0 - (x1 - x0) / length * texel_m_, by = y0 - (y1 - y0) / length * texel_m_;
-  runs_.clear();
+  if (!(length > 0) || !(half_width_m > 0) || cols_ == 0) return 0;
+  const double ux = (x1 - x0) / length, uy = (y1 - y0) / length;
+  const double bx = x0 - ux * texel_m_, by = y0 - uy * texel_m_;
   std::size_t n = 0;
   for_band(bx, by, x1, y1, half_width_m, [&](int j, int i0, int i1) {
-    runs_.push_back({j, i0, i1});
+    // offset across the band, s = ry ux - rx uy, over the half-width, at texel i0 and per texel
+    const double rx = (i0 + 0.5) * texel_m_ - x0, ry = (j + 0.5) * texel_m_ - y0;
+    runs_.push_back({j, i0, i1, (ry * ux - rx * uy) / half_width_m, -uy * texel_m_ / half_width_m});
     n += static_cast<std::size_t>(i1 - i0 + 1);
   });
+  return n;
+}
+
+double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
+                               double thickness_m, double max_volume_m3) {
+  if (!(thickness_m > 0) || !(max_volume_m3 > 0)) return 0;
+  const std::size_t n = band_runs(x0, y0, x1, y1, half_width_m);
   if (n == 0) return 0;
   // rounded down where the drop's water limits it, so never more than it holds
   const double limit = max_volume_m3 / (static_cast<double>(n) * texel_area_m2() * kUnit_m);
@@ -164,26 +174,61 @@ double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, doubl
   return static_cast<double>(laid) * kUnit_m * texel_area_m2();
 }
 
-double FilmLayer::take_band(double x0, double y0, double x1, double y1, double half_width_m) {
-  if (cols_ == 0 || total_units_ == 0) return 0;
-  std::uint64_t taken = 0;
-  for_band(x0, y0, x1, y1, half_width_m, [&](int j, int i0, int i1) {
-    for (int i = i0; i <= i1;) {
-      const int tile_end = std::min(i1, (i / kTile) * kTile + kTile - 1);
-      const std::int32_t slot = dir_[tile_index(i, j)];
-      if (slot >= 0) {
-        Units* t = tile_data(slot) + texel_in_tile(i, j);
-        for (int k = 0; k <= tile_end - i; ++k) {
-          if (t[k] == 0) continue;  // most of what a drop runs onto is dry: no store
+FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y1,
+                                       double half_width_m, double thickness_m,
+                                       double max_volume_m3, bool ridge) {
+  Swept out;
+  const std::size_t n = band_runs(x0, y0, x1, y1, half_width_m);
+  if (n == 0) return out;
+  // the share of the peak each texel gets: 1, or 1 - s^2 across a ridge
+  const auto weight = [ridge](double s) { return ridge ? std::max(0.0, 1.0 - s * s) : 1.0; };
+  double weights = static_cast<double>(n);
+  if (ridge) {
+    weights = 0;
+    for (const Run& r : runs_) {
+      for (int i = r.i0; i <= r.i1; ++i) weights += weight(r.s0 + (i - r.i0) * r.ds);
+    }
+  }
+  const double want = thickness_m > 0 ? thickness_m / kUnit_m : 0.0;
+  const double limit = max_volume_m3 > 0 && weights > 0
+                           ? max_volume_m3 / (weights * texel_area_m2() * kUnit_m)
+                           : 0.0;
+  // rounded down where the drop's water limits it, so never more than it holds
+  const bool held = !(want < limit);
+  const double peak = std::min(held ? limit : want, 4294967295.0);
+  const Units flat = static_cast<Units>(held ? peak : peak + 0.5);
+  std::uint64_t taken = 0, laid = 0;
+  for (const Run& r : runs_) {
+    for (int i = r.i0; i <= r.i1;) {
+      const int tile_end = std::min(r.i1, (i / kTile) * kTile + kTile - 1);
+      Units* t = nullptr;
+      if (peak >= 0.5) {
+        t = texel_for_write(i, r.j);
+      } else if (const std::int32_t slot = dir_[tile_index(i, r.j)]; slot >= 0) {
+        t = tile_data(slot) + texel_in_tile(i, r.j);
+      }
+      const int count = tile_end - i + 1;
+      if (t && !ridge) {  // one thickness: the loop the compiler vectorises
+        for (int k = 0; k < count; ++k) taken += t[k];
+        std::fill_n(t, count, flat);
+        laid += static_cast<std::uint64_t>(flat) * static_cast<std::uint64_t>(count);
+      } else if (t) {
+        for (int k = 0; k < count; ++k) {
+          const double u = peak * weight(r.s0 + (i + k - r.i0) * r.ds);
+          const Units a = static_cast<Units>(held ? u : u + 0.5);
           taken += t[k];
-          t[k] = 0;
+          laid += a;
+          t[k] = a;
         }
       }
       i = tile_end + 1;
     }
-  });
-  total_units_ -= taken;
-  return static_cast<double>(taken) * kUnit_m * texel_area_m2();
+  }
+  total_units_ = total_units_ + laid - taken;
+  const double unit_m3 = kUnit_m * texel_area_m2();
+  out.taken_m3 = static_cast<double>(taken) * unit_m3;
+  out.laid_m3 = static_cast<double>(laid) * unit_m3;
+  return out;
 }
 
 double FilmLayer::add_at(double x_m, double y_m, double volume_m3) {

@@ -55,8 +55,17 @@ class FilmLayer {
   /// `max_volume_m3`. Returns the volume laid.
   double deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
                       double thickness_m, double max_volume_m3);
-  /// Removes and returns the water of the texels whose centres lie in that band.
-  double take_band(double x0, double y0, double x1, double y1, double half_width_m);
+  /// What a sweep moved: the water it took up and the water it laid (m^3).
+  struct Swept {
+    double taken_m3 = 0, laid_m3 = 0;
+  };
+  /// A drop's pass over the film in one visit to each texel: takes up the water of every texel
+  /// whose centre lies in the band (begun a texel back, as deposit_band) and leaves a film
+  /// `thickness_m` thick in its place, or thinner where that would lay more than
+  /// `max_volume_m3`. With `ridge`, the film left is a rivulet's cross-section: `thickness_m` on
+  /// the band's centre line falling as a parabola to nothing at its edges (Duffy & Moffatt).
+  Swept sweep_band(double x0, double y0, double x1, double y1, double half_width_m,
+                   double thickness_m, double max_volume_m3, bool ridge = false);
   /// Adds `volume_m3` to the texel holding (x, y); returns the volume added (0 off the film).
   double add_at(double x_m, double y_m, double volume_m3);
   /// Adds a uniform thickness to every texel on the pane; returns the volume added.
@@ -123,7 +132,10 @@ class FilmLayer {
   std::vector<std::int32_t> free_;       ///< slots to reuse
   struct Run {
     int j, i0, i1;
+    double s0, ds;  ///< the first texel's offset across the band over its half-width, and its step
   };
+  /// The rows of the band begun a texel before (x0, y0) into runs_; returns their texel count.
+  std::size_t band_runs(double x0, double y0, double x1, double y1, double half_width_m);
   std::vector<Run> runs_;          ///< the rows of the band being written
   std::uint64_t total_units_ = 0;  ///< sum of every texel
 };

@@ -361,18 +361,18 @@ void Simulation::wet_path(std::size_t i) {
   const double length = std::hypot(d.x_m - x0, d.y_m - y0);
   if (!(length > 0)) return;
   const double half_w = radius_[i] * footprint_half_width(d.shape);
-  d.volume_m3 += film_.take_band(x0, y0, d.x_m, d.y_m, half_w);
   // what a cell as wide as the trail would keep (Kaneda's m' with m_max over w x w), as a
-  // thickness over it: laid on each texel the band covers
+  // thickness over it: laid on each texel the band covers, in the pass that takes up the film
+  // already there
   const double w = 2 * half_w;
   KanedaParams k = kaneda_;
   k.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * w * w;
   const double factor = field_.affinity_smooth(x0, y0) / kReferenceAffinity;  // no cell edges
   const double left_m3 =
       remaining_mass_kg(kWaterDensity_kg_m3 * d.volume_m3, factor, k) / kWaterDensity_kg_m3;
-  const double laid =
-      film_.deposit_band(x0, y0, d.x_m, d.y_m, half_w, left_m3 / (w * w), d.volume_m3);
-  d.volume_m3 -= laid;
+  const FilmLayer::Swept s =
+      film_.sweep_band(x0, y0, d.x_m, d.y_m, half_w, left_m3 / (w * w), d.volume_m3);
+  d.volume_m3 += s.taken_m3 - s.laid_m3;
 }
 
 // A film tile that has thinned below surface.film_bead_um everywhere dewets: its water gathers
