@@ -62,7 +62,7 @@ TEST(FilmLayer, WaterIsMovedNeverMadeOrLost) {
                        rng.uniform(0.0002, 0.003), rng.uniform(0.0, 1e-5), rng.uniform(0.0, 1e-9));
     if (k % 3 == 0) {  // a drop's pass: takes what is there, leaves its own film
       const FilmLayer::Swept s = f.sweep_band(x, y, x, y - 0.01, 0.001, rng.uniform(0.0, 2e-5),
-                                              rng.uniform(0.0, 1e-9), k % 2 == 0);
+                                              rng.uniform(0.0, 1e-9), k % 2 == 0 ? 0.0008 : 0.0);
       EXPECT_LE(s.laid_m3, 1e-9);
       out += s.taken_m3 - s.laid_m3;
     }

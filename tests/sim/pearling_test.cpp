@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "rivulet/sim/simulation.h"
+#include "sim/sliding_drop.h"
 
 namespace rivulet::sim {
 namespace {
@@ -25,25 +26,6 @@ TEST(Pearling, OnsetByHand) {
   EXPECT_NEAR(corner_half_angle_rad(2 * ca_c, ca_c), 30 * kDeg, 1e-12);  // Podgorski's 60 deg
 }
 
-// Terminal speed of a sliding cap on a window, solved here from the law friction.h states:
-// U = (rho V g - F0) / (beta w eta), F0 = 0.8 (pi/4) w gamma (cos 15 - cos 45), w = 2a.
-double terminal_speed(double volume_m3) {
-  const double t = std::tan(15 * kDeg);
-  const double a = std::cbrt(6 * volume_m3 / (kPi * t * (3 + t * t)));
-  const double w = 2 * a;
-  const double f0 = 0.8 * kPi / 4 * w * 0.072 * (std::cos(15 * kDeg) - std::cos(45 * kDeg));
-  return (998.2 * volume_m3 * 9.80665 - f0) / (100 * w * 1e-3);
-}
-
-double volume_for_speed(double u) {
-  double lo = 1e-9, hi = 1e-6;
-  for (int k = 0; k < 100; ++k) {
-    const double v = 0.5 * (lo + hi);
-    (terminal_speed(v) > u ? hi : lo) = v;
-  }
-  return lo;
-}
-
 std::size_t pearls_at(double speed_ratio) {
   const double u_p = 72.0 * 2 * std::pow(15 * kDeg, 3) / 90;
   const double u = speed_ratio * u_p;
@@ -53,7 +35,7 @@ std::size_t pearls_at(double speed_ratio) {
   p.surface.film_m = 0;  // no trail: the drop keeps its volume and its speed
   p.surface.trail_min_m3 = 0;
   p.environment.humidity = 1.0;
-  p.drops = {{0.05, 0.38, volume_for_speed(u), 0, -u}};
+  p.drops = {{0.05, 0.38, testing::window_volume_for_speed(u), 0, -u}};
   Simulation sim(p);
   sim.advance_to(12);  // 0.5 s, about 14 mm of travel
   EXPECT_TRUE(sim.drops()[0].moving);

@@ -15,7 +15,7 @@ namespace rivulet::sim {
 namespace {
 
 constexpr char kMagic[8] = {'R', 'V', 'L', 'T', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
@@ -99,7 +99,7 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-constexpr std::uint64_t kDropBytes = 8 * 20;
+constexpr std::uint64_t kDropBytes = 8 * 22;
 
 std::string read_all(const std::string& path) {
   struct stat st {};
@@ -165,6 +165,8 @@ void write_checkpoint(const std::string& path, const SimState& s, const std::str
     w.f64(d.steer_tan);
     w.f64(d.steer_travel_m);
     w.f64(d.bead_travel_m);
+    w.f64(d.fed_m3);
+    w.f64(d.took_m2);
     const ContactLine& c = d.shape;
     for (double v : {c.axis_x, c.axis_y, c.front, c.rear, c.half_width, c.corner_cot, c.noise})
       w.f64(v);
@@ -225,6 +227,8 @@ SimState read_checkpoint(const std::string& path, const std::string& expected_ha
     d.steer_tan = r.f64();
     d.steer_travel_m = r.f64();
     d.bead_travel_m = r.f64();
+    d.fed_m3 = r.f64();
+    d.took_m2 = r.f64();
     ContactLine& c = d.shape;
     for (double* v :
          {&c.axis_x, &c.axis_y, &c.front, &c.rear, &c.half_width, &c.corner_cot, &c.noise})

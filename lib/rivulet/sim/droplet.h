@@ -21,7 +21,9 @@ struct Droplet {
   double steer_tan = 0;           ///< meander heading: tan of its angle off the drive's direction
   double steer_travel_m = -1;     ///< slid since the last heading decision (< 0: none yet)
   double bead_travel_m = 0;       ///< distance slid pearling since it last shed a pearl
-  ContactLine shape;              ///< its footprint (contact_line.h)
+  double fed_m3 = 0;   ///< drops under a fifth of its size it swept up, fading (rivulet.h)
+  double took_m2 = 0;  ///< film it took up per metre of its last substep's path (rivulet.h)
+  ContactLine shape;   ///< its footprint (contact_line.h)
 };
 
 }  // namespace rivulet::sim

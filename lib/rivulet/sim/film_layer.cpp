@@ -139,7 +139,27 @@ std::size_t FilmLayer::band_runs(double x0, double y0, double x1, double y1, dou
   for_band(bx, by, x1, y1, half_width_m, [&](int j, int i0, int i1) {
     // offset across the band, s = ry ux - rx uy, over the half-width, at texel i0 and per texel
     const double rx = (i0 + 0.5) * texel_m_ - x0, ry = (j + 0.5) * texel_m_ - y0;
-    runs_.push_back({j, i0, i1, (ry * ux - rx * uy) / half_width_m, -uy * texel_m_ / half_width_m});
+    // along the path, t = rx ux + ry uy: the texels with t < 0 are the one begun back
+    const double t0 = rx * ux + ry * uy, dt = ux * texel_m_;
+    int back0 = i1 + 1, back1 = i1;  // none
+    if (std::abs(dt) < 1e-300) {
+      if (t0 < 0) back0 = i0;
+    } else {
+      const double cut = -t0 / dt;  // t(i0 + cut) = 0
+      if (dt > 0) {
+        back0 = i0;
+        back1 = std::min(i1, i0 + static_cast<int>(std::ceil(cut)) - 1);
+        while (back1 >= back0 && t0 + (back1 - i0) * dt >= 0) --back1;
+        while (back1 < i1 && t0 + (back1 + 1 - i0) * dt < 0) ++back1;
+      } else {
+        back1 = i1;
+        back0 = std::max(i0, i0 + static_cast<int>(std::floor(cut)) + 1);
+        while (back0 <= back1 && t0 + (back0 - i0) * dt >= 0) ++back0;
+        while (back0 > i0 && t0 + (back0 - 1 - i0) * dt < 0) --back0;
+      }
+    }
+    runs_.push_back({j, i0, i1, (ry * ux - rx * uy) / half_width_m, -uy * texel_m_ / half_width_m,
+                     back0, back1});
     n += static_cast<std::size_t>(i1 - i0 + 1);
   });
   return n;
@@ -174,21 +194,25 @@ double FilmLayer::deposit_band(double x0, double y0, double x1, double y1, doubl
   return static_cast<double>(laid) * kUnit_m * texel_area_m2();
 }
 
+namespace {
+/// The share of a ridge's crest at offset s (over the band's half-width) across a band whose
+/// half-width is `to_ridge` times the ridge's: 1 - (s to_ridge)^2, 0 outside.
+double ridge_weight(double s, double to_ridge) {
+  const double r = s * to_ridge;
+  return std::max(0.0, 1.0 - r * r);
+}
+}  // namespace
+
 FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y1,
                                        double half_width_m, double thickness_m,
-                                       double max_volume_m3, bool ridge) {
+                                       double max_volume_m3, double ridge_half_width_m) {
   Swept out;
   const std::size_t n = band_runs(x0, y0, x1, y1, half_width_m);
   if (n == 0) return out;
-  // the share of the peak each texel gets: 1, or 1 - s^2 across a ridge
-  const auto weight = [ridge](double s) { return ridge ? std::max(0.0, 1.0 - s * s) : 1.0; };
-  double weights = static_cast<double>(n);
-  if (ridge) {
-    weights = 0;
-    for (const Run& r : runs_) {
-      for (int i = r.i0; i <= r.i1; ++i) weights += weight(r.s0 + (i - r.i0) * r.ds);
-    }
-  }
+  // the share of the peak each texel gets: 1, or 1 - (s / ridge half-width)^2 across a ridge
+  const bool ridge = ridge_half_width_m > 0;
+  const double to_ridge = ridge ? half_width_m / ridge_half_width_m : 0.0;
+  const double weights = ridge ? ridge_weights(to_ridge) : static_cast<double>(n);
   const double want = thickness_m > 0 ? thickness_m / kUnit_m : 0.0;
   const double limit = max_volume_m3 > 0 && weights > 0
                            ? max_volume_m3 / (weights * texel_area_m2() * kUnit_m)
@@ -197,24 +221,26 @@ FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y
   const bool held = !(want < limit);
   const double peak = std::min(held ? limit : want, 4294967295.0);
   const Units flat = static_cast<Units>(held ? peak : peak + 0.5);
-  std::uint64_t taken = 0, laid = 0;
+  std::uint64_t taken = 0, taken_back = 0, laid = 0;
+  out.front_texels = n;
   for (const Run& r : runs_) {
+    out.front_texels -= static_cast<std::size_t>(std::max(0, r.back1 - r.back0 + 1));
     for (int i = r.i0; i <= r.i1;) {
       const int tile_end = std::min(r.i1, (i / kTile) * kTile + kTile - 1);
-      Units* t = nullptr;
-      if (peak >= 0.5) {
-        t = texel_for_write(i, r.j);
-      } else if (const std::int32_t slot = dir_[tile_index(i, r.j)]; slot >= 0) {
-        t = tile_data(slot) + texel_in_tile(i, r.j);
-      }
+      Units* t = peak >= 0.5 ? texel_for_write(i, r.j) : stored_texel(i, r.j);
       const int count = tile_end - i + 1;
+      if (t) {  // what of it lies before the segment's start
+        for (int k = std::max(i, r.back0); k <= std::min(tile_end, r.back1); ++k) {
+          taken_back += t[k - i];
+        }
+      }
       if (t && !ridge) {  // one thickness: the loop the compiler vectorises
         for (int k = 0; k < count; ++k) taken += t[k];
         std::fill_n(t, count, flat);
         laid += static_cast<std::uint64_t>(flat) * static_cast<std::uint64_t>(count);
       } else if (t) {
         for (int k = 0; k < count; ++k) {
-          const double u = peak * weight(r.s0 + (i + k - r.i0) * r.ds);
+          const double u = peak * ridge_weight(r.s0 + (i + k - r.i0) * r.ds, to_ridge);
           const Units a = static_cast<Units>(held ? u : u + 0.5);
           taken += t[k];
           laid += a;
@@ -227,8 +253,70 @@ FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y
   total_units_ = total_units_ + laid - taken;
   const double unit_m3 = kUnit_m * texel_area_m2();
   out.taken_m3 = static_cast<double>(taken) * unit_m3;
+  out.taken_back_m3 = static_cast<double>(taken_back) * unit_m3;
   out.laid_m3 = static_cast<double>(laid) * unit_m3;
   return out;
+}
+
+FilmLayer::Swept FilmLayer::pass_on_band(double x0, double y0, double x1, double y1,
+                                         double half_width_m, double ridge_half_width_m,
+                                         double extra_m3) {
+  Swept out;
+  const std::size_t n = band_runs(x0, y0, x1, y1, half_width_m);
+  if (n == 0 || !(ridge_half_width_m > 0)) return out;
+  std::uint64_t taken = 0, taken_back = 0;
+  out.front_texels = n;
+  for (const Run& r : runs_) {  // take it all up
+    out.front_texels -= static_cast<std::size_t>(std::max(0, r.back1 - r.back0 + 1));
+    for (int i = r.i0; i <= r.i1; ++i) {
+      Units* t = stored_texel(i, r.j);
+      if (!t || *t == 0) continue;
+      taken += *t;
+      if (i >= r.back0 && i <= r.back1) taken_back += *t;
+      *t = 0;
+    }
+  }
+  // then lay it, and the extra, as the ridge: whole units, rounded down, the rest where the
+  // crest is
+  const double to_ridge = half_width_m / ridge_half_width_m;
+  const double weights = ridge_weights(to_ridge);
+  const double extra_units = extra_m3 > 0 ? extra_m3 / (kUnit_m * texel_area_m2()) : 0.0;
+  const double total = static_cast<double>(taken) + std::floor(extra_units);
+  const double peak = weights > 0 ? total / weights : 0.0;
+  std::uint64_t laid = 0;
+  Units* crest = nullptr;
+  double crest_weight = -1;
+  for (const Run& r : runs_) {
+    for (int i = r.i0; i <= r.i1; ++i) {
+      const double w = ridge_weight(r.s0 + (i - r.i0) * r.ds, to_ridge);
+      if (!(w > 0)) continue;
+      Units* t = texel_for_write(i, r.j);
+      const Units a = static_cast<Units>(std::min(peak * w, 4294967295.0 - *t));
+      *t += a;
+      laid += a;
+      if (w > crest_weight) crest = t, crest_weight = w;
+    }
+  }
+  const std::uint64_t owed = static_cast<std::uint64_t>(total) -
+                             std::min<std::uint64_t>(laid, static_cast<std::uint64_t>(total));
+  if (crest && owed > 0 && *crest <= 4294967295u - owed) {
+    *crest += static_cast<Units>(owed);
+    laid += owed;
+  }
+  total_units_ = total_units_ + laid - taken;
+  const double unit_m3 = kUnit_m * texel_area_m2();
+  out.taken_m3 = static_cast<double>(taken) * unit_m3;
+  out.taken_back_m3 = static_cast<double>(taken_back) * unit_m3;
+  out.laid_m3 = static_cast<double>(laid) * unit_m3;
+  return out;
+}
+
+double FilmLayer::ridge_weights(double to_ridge) const {
+  double sum = 0;
+  for (const Run& r : runs_) {
+    for (int i = r.i0; i <= r.i1; ++i) sum += ridge_weight(r.s0 + (i - r.i0) * r.ds, to_ridge);
+  }
+  return sum;
 }
 
 double FilmLayer::add_at(double x_m, double y_m, double volume_m3) {

@@ -55,17 +55,26 @@ class FilmLayer {
   /// `max_volume_m3`. Returns the volume laid.
   double deposit_band(double x0, double y0, double x1, double y1, double half_width_m,
                       double thickness_m, double max_volume_m3);
-  /// What a sweep moved: the water it took up and the water it laid (m^3).
+  /// What a sweep moved: the water it took up, the part of that from the texel it began back
+  /// (the sweeper's own, laid by its last sweep), and the water it laid (m^3); and the texels
+  /// of the band past that texel back.
   struct Swept {
-    double taken_m3 = 0, laid_m3 = 0;
+    double taken_m3 = 0, taken_back_m3 = 0, laid_m3 = 0;
+    std::size_t front_texels = 0;
   };
   /// A drop's pass over the film in one visit to each texel: takes up the water of every texel
   /// whose centre lies in the band (begun a texel back, as deposit_band) and leaves a film
   /// `thickness_m` thick in its place, or thinner where that would lay more than
-  /// `max_volume_m3`. With `ridge`, the film left is a rivulet's cross-section: `thickness_m` on
-  /// the band's centre line falling as a parabola to nothing at its edges (Duffy & Moffatt).
+  /// `max_volume_m3`. With a `ridge_half_width_m`, the film left is a rivulet's cross-section
+  /// instead (rivulet.h): `thickness_m` on the band's centre line, falling as a parabola to
+  /// nothing that far either side of it.
   Swept sweep_band(double x0, double y0, double x1, double y1, double half_width_m,
-                   double thickness_m, double max_volume_m3, bool ridge = false);
+                   double thickness_m, double max_volume_m3, double ridge_half_width_m = 0);
+  /// The pass of a drop at the head of a rivulet: takes up the water of the band as sweep_band,
+  /// then lays all of it, and `extra_m3` more, as a rivulet's parabolic cross-section
+  /// `ridge_half_width_m` either side of the band's centre line (so what it takes it passes on).
+  Swept pass_on_band(double x0, double y0, double x1, double y1, double half_width_m,
+                     double ridge_half_width_m, double extra_m3);
   /// Adds `volume_m3` to the texel holding (x, y); returns the volume added (0 off the film).
   double add_at(double x_m, double y_m, double volume_m3);
   /// Adds a uniform thickness to every texel on the pane; returns the volume added.
@@ -116,6 +125,13 @@ class FilmLayer {
   }
   /// Texel (i, j), its tile stored first if it was not.
   Units* texel_for_write(int i, int j);
+  /// Texel (i, j), or null where no tile is stored.
+  Units* stored_texel(int i, int j) {
+    const std::int32_t slot = dir_[tile_index(i, j)];
+    return slot < 0 ? nullptr : tile_data(slot) + texel_in_tile(i, j);
+  }
+  /// The sum of the ridge's shares over the band in runs_ (ridge_weight).
+  double ridge_weights(double to_ridge) const;
   std::int32_t allocate(std::size_t tile);
   /// Calls f(j, i0, i1) for each row j whose texels i0..i1 have their centres in the band.
   template <class F>
@@ -133,6 +149,7 @@ class FilmLayer {
   struct Run {
     int j, i0, i1;
     double s0, ds;  ///< the first texel's offset across the band over its half-width, and its step
+    int back0, back1;  ///< texels back0..back1 of the row lie before the segment's start
   };
   /// The rows of the band begun a texel before (x0, y0) into runs_; returns their texel count.
   std::size_t band_runs(double x0, double y0, double x1, double y1, double half_width_m);

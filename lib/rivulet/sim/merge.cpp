@@ -15,6 +15,8 @@ void merge_pair(Droplet& into, const Droplet& from) {
   into.vy_m_s = (into.volume_m3 * into.vy_m_s + from.volume_m3 * from.vy_m_s) / v;
   if (from.volume_m3 > into.volume_m3) {
     into.id = from.id;
+    into.fed_m3 = from.fed_m3;
+    into.took_m2 = from.took_m2;
     into.age_s = from.age_s;
     into.contact_angle_rad = from.contact_angle_rad;
   }
@@ -24,9 +26,11 @@ void merge_pair(Droplet& into, const Droplet& from) {
 
 namespace {
 
-constexpr double kNoRadius = -1e300;  // no active drop in a grid entry
-constexpr std::uint32_t kCrowdedCell = 16;
-constexpr double kStretchRatio = 0.2;  // cells holding more drops are checked for coincidence
+constexpr double kNoRadius = -1e300;        // no active drop in a grid entry
+constexpr std::uint32_t kCrowdedCell = 16;  // cells holding more drops are checked for coincidence
+// a drop under this share of the other's volume is swept up: the larger keeps its shape, and
+// the smaller is water it is fed (rivulet.h)
+constexpr double kStretchRatio = 0.2;
 
 }  // namespace
 
@@ -203,6 +207,7 @@ std::size_t MergeGrid::merge(std::vector<Droplet>& drops, std::vector<double>& r
                                                   std::cbrt(a1 * a1 * a1 + a2 * a2 * a2))
                                    : (from.volume_m3 > into.volume_m3 ? from.shape : into.shape);
     merge_pair(into, from);
+    if (!stretch) into.fed_m3 += small;
     into.shape = joined;
     alive[i] = 0;
     active[root] = 1;

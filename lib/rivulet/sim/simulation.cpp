@@ -17,6 +17,7 @@
 #include "rivulet/sim/meander.h"
 #include "rivulet/sim/pinning.h"
 #include "rivulet/sim/puddle.h"
+#include "rivulet/sim/rivulet.h"
 #include "rivulet/sim/run_mask.h"
 #include "rivulet/sim/split.h"
 #include "rivulet/sim/wind.h"
@@ -28,6 +29,9 @@ constexpr double kDeg = kPi / 180.0;
 constexpr std::uint8_t kPath = 1, kTiny = 2, kDetached = 4, kMoved = 8;
 constexpr std::size_t kParallelGrain = 2048, kBlock = 16384;
 constexpr int kFilmFrames = 4;
+// the drops under a fifth of its size a drop sweeps up feed it over this many of its contact
+// diameters of travel (rivulet.h)
+constexpr double kFeedDiameters = 1;
 
 SurfaceGrid make_grid(const SimParams& p) {
   int cols = p.surface.grid_cols, rows = p.surface.grid_rows;
@@ -283,7 +287,8 @@ void Simulation::shed(std::size_t i) {
   }
   const SurfaceProps& p = field_.at(d.x_m, d.y_m);
   const double speed = std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s);
-  if (speed > p.pearl_speed_m_s) {
+  // a drop at the head of a rivulet passes its water on through it, not as pearls
+  if (speed > p.pearl_speed_m_s && rivulet_section_m2(i, speed) == 0) {
     d.bead_travel_m += speed * dt_;
     const double spacing = 2.0 * radius_[i];
     const double frac = params_.surface.bead_fraction;
@@ -353,26 +358,60 @@ void Simulation::update_shape(Droplet& d, const SurfaceProps& p, double a, doubl
   relax_toward(d.shape, target, dt_ / (tau + dt_));
 }
 
+// The water per metre of path drop i is fed (the film it took up over its last substep, and the
+// small drops it swept up spread over its fading length), and the rivulet cross-section it
+// lays: that, once the drop is cornered and the feed reaches the onset of rivulet.h; else 0.
+double Simulation::rivulet_section_m2(std::size_t i, double speed_m_s) const {
+  const Droplet& d = state_.drops[i];
+  if (!d.moving || !(speed_m_s > 0) || !(d.fed_m3 > 0 || d.took_m2 > 0)) return 0;
+  const SurfaceProps& p = field_.at(d.x_m, d.y_m);
+  if (kWaterViscosity_Pa_s * speed_m_s / kWaterSurfaceTension_N_m <= p.shape.corner_ca) return 0;
+  const double section = d.took_m2 + d.fed_m3 / (kFeedDiameters * 2 * radius_[i]);
+  return section >= rivulet_onset_section_m2(speed_m_s, std::sin(tilt_rad_), p.receding_rad)
+             ? section
+             : 0.0;
+}
+
 // Alg. 2 step 1 and thesis 9.2 on the fine film: drop i takes up the film its footprint sweeps
-// and lays Kaneda's remaining mass behind it, per unit length of its path, as wide as it is.
+// and lays Kaneda's remaining mass behind it, per unit length of its path, as wide as it is; or,
+// fed above the onset, the rivulet that water makes (rivulet.h).
 void Simulation::wet_path(std::size_t i) {
   Droplet& d = state_.drops[i];
   const double x0 = x_prev_[i], y0 = y_prev_[i];
   const double length = std::hypot(d.x_m - x0, d.y_m - y0);
   if (!(length > 0)) return;
   const double half_w = radius_[i] * footprint_half_width(d.shape);
-  // what a cell as wide as the trail would keep (Kaneda's m' with m_max over w x w), as a
-  // thickness over it: laid on each texel the band covers, in the pass that takes up the film
-  // already there
-  const double w = 2 * half_w;
-  KanedaParams k = kaneda_;
-  k.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * w * w;
-  const double factor = field_.affinity_smooth(x0, y0) / kReferenceAffinity;  // no cell edges
-  const double left_m3 =
-      remaining_mass_kg(kWaterDensity_kg_m3 * d.volume_m3, factor, k) / kWaterDensity_kg_m3;
-  const FilmLayer::Swept s =
-      film_.sweep_band(x0, y0, d.x_m, d.y_m, half_w, left_m3 / (w * w), d.volume_m3);
+  const double section = rivulet_section_m2(i, std::hypot(d.vx_m_s, d.vy_m_s));
+  // swept-up drops feed it over kFeedDiameters contact diameters of travel
+  const double fade = std::exp(-length / (kFeedDiameters * 2 * radius_[i]));
+  const double fed_now_m3 = d.fed_m3 * (1 - fade);
+  d.fed_m3 *= fade;
+  FilmLayer::Swept s;
+  double band_half_w = half_w;
+  if (section > 0) {
+    const double theta = field_.at(d.x_m, d.y_m).receding_rad;
+    const double ridge_half_w = 0.5 * rivulet_width_m(section, theta);
+    band_half_w = std::max(half_w, ridge_half_w);
+    // it passes on all it takes up and what the drops it swept up feed it now
+    s = film_.pass_on_band(x0, y0, d.x_m, d.y_m, band_half_w, ridge_half_w,
+                           std::min(fed_now_m3, 0.5 * d.volume_m3));
+  } else {
+    // what a cell as wide as the trail would keep (Kaneda's m' with m_max over w x w), as a
+    // thickness over it: laid on each texel the band covers, in the pass that takes up the
+    // film already there
+    const double w = 2 * half_w;
+    KanedaParams k = kaneda_;
+    k.m_max_kg = kWaterDensity_kg_m3 * params_.surface.film_m * w * w;
+    const double factor = field_.affinity_smooth(x0, y0) / kReferenceAffinity;  // no cell edges
+    const double left_m3 =
+        remaining_mass_kg(kWaterDensity_kg_m3 * d.volume_m3, factor, k) / kWaterDensity_kg_m3;
+    s = film_.sweep_band(x0, y0, d.x_m, d.y_m, half_w, left_m3 / (w * w), d.volume_m3);
+  }
   d.volume_m3 += s.taken_m3 - s.laid_m3;
+  // per metre: the mean over the band's texels (not its own, a texel back) times its width, which
+  // a whole number of texel rows makes steadier than a division by the path's length
+  const double front_m2 = static_cast<double>(s.front_texels) * film_.texel_area_m2();
+  d.took_m2 = front_m2 > 0 ? (s.taken_m3 - s.taken_back_m3) / front_m2 * 2 * band_half_w : 0.0;
 }
 
 // A film tile that has thinned below surface.film_bead_um everywhere dewets: its water gathers

@@ -97,6 +97,7 @@ class Simulation {
   void substep(std::int64_t frame, int s);
   void update_drops(std::size_t begin, std::size_t end, double frame_time);
   void wet_path(std::size_t i);
+  double rivulet_section_m2(std::size_t i, double speed_m_s) const;
   void update_shape(Droplet& d, const SurfaceProps& p, double a, double speed);
   void bead_film();
   void shed(std::size_t i);
