@@ -153,5 +153,41 @@ TEST(Rivulet, AboveTheOnsetTheFedDropLeavesARivuletOfTheLawsWidth) {
   }
 }
 
+// The thesis's wetness rule on a rivulet: a drop started 3 mm beside one (a stripe laid as the
+// law's cross-section, 4 mm wide) steers onto it and runs down it; on dry glass it runs straight
+// down.
+double offset_after_run(bool with_rivulet) {
+  SimParams p;
+  p.pane = {0.04, 0.4, 90, DropsSide::Far, 0.005};
+  p.surface.heterogeneity = 0;
+  p.surface.film_texel_m = 0.25e-3;
+  p.environment.humidity = 1.0;
+  const double u = testing::window_terminal_speed(20e-9);
+  p.drops = {{0.023, 0.385, 20e-9, 0, -u}};
+  Simulation sim(p);
+  if (with_rivulet) {
+    SimState state = sim.snapshot();
+    FilmLayer rivulet(p.pane.width_m, p.pane.height_m, p.surface.film_texel_m);
+    const double lambda = rivulet_onset_section_m2(u, 1.0, 15 * kDeg);
+    const double half_w = 0.5 * rivulet_width_m(lambda, 15 * kDeg);
+    rivulet.sweep_band(0.02, 0.395, 0.02, 0.0, half_w, 15 * kDeg * half_w / 2, 1.0, half_w);
+    for (const FilmLayer::Tile& t : rivulet.tiles()) {
+      state.film_tiles.push_back(t.tile_col);
+      state.film_tiles.push_back(t.tile_row);
+      state.film_texels.insert(state.film_texels.end(), t.texels,
+                               t.texels + FilmLayer::kTileTexels);
+    }
+    sim.restore(state);
+  }
+  for (int f = 0; f < 200 && sim.drops().front().y_m > 0.15; ++f) sim.step_frame();
+  return std::abs(sim.drops().front().x_m - 0.02);
+}
+
+TEST(Rivulet, LaterDropsFollowIt) {
+  EXPECT_NEAR(offset_after_run(false), 0.003, 0.0005);  // straight down the dry glass
+  // onto it: its centre moved to within half the start, inside the rivulet's 2 mm half-width
+  EXPECT_LT(offset_after_run(true), 0.0015);
+}
+
 }  // namespace
 }  // namespace rivulet::sim

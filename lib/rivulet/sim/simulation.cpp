@@ -31,7 +31,7 @@ constexpr std::size_t kParallelGrain = 2048, kBlock = 16384;
 constexpr int kFilmFrames = 4;
 // the drops under a fifth of its size a drop sweeps up feed it over this many of its contact
 // diameters of travel (rivulet.h)
-constexpr double kFeedDiameters = 1;
+constexpr double kFeedDiameters = 2;
 
 SurfaceGrid make_grid(const SimParams& p) {
   int cols = p.surface.grid_cols, rows = p.surface.grid_rows;
