@@ -35,6 +35,22 @@ TEST(FilmLayer, ABandCoversTheTexelCentresItSweeps) {
   EXPECT_EQ(f.deposit_band(0.005, 0.008, 0.005, 0.002, 0.0012, 1e-3, 1.0), 0.0);
 }
 
+// A drop's pass over that band, straight down and a hair off straight (a near-vertical path
+// once made the split at the band's start search billions of texels): it takes the 14 texels,
+// 2 of them (row 8) from the texel it began back, 12 past it, and lays its own film.
+TEST(FilmLayer, ASweepTakesTheBandAndKnowsTheTexelItBeganBack) {
+  for (const double dx : {0.0, 1e-12, -1e-12, 1e-9}) {
+    FilmLayer f(0.01, 0.01, 0.001);
+    f.deposit_band(0.005, 0.008, 0.005, 0.002, 0.0012, 1e-3, 1.0);
+    const FilmLayer::Swept s = f.sweep_band(0.005, 0.008, 0.005 + dx, 0.002, 0.0012, 2e-3, 1.0);
+    EXPECT_NEAR(s.taken_m3, 14e-9, 1e-20) << dx;
+    EXPECT_NEAR(s.taken_back_m3, 2e-9, 1e-20) << dx;
+    EXPECT_EQ(s.front_texels, 12u) << dx;
+    EXPECT_NEAR(s.laid_m3, 28e-9, 1e-20) << dx;
+    EXPECT_NEAR(f.volume_m3(), 28e-9, 1e-20) << dx;
+  }
+}
+
 TEST(FilmLayer, ConsecutiveSegmentsOfAPathCoverEachTexelOnce) {
   FilmLayer one(0.02, 0.02, 0.0005), many(0.02, 0.02, 0.0005);
   const double x0 = 0.003, y0 = 0.017, x1 = 0.015, y1 = 0.004;

@@ -145,7 +145,8 @@ std::size_t FilmLayer::band_runs(double x0, double y0, double x1, double y1, dou
     if (std::abs(dt) < 1e-300) {
       if (t0 < 0) back0 = i0;
     } else {
-      const double cut = -t0 / dt;  // t(i0 + cut) = 0
+      // t(i0 + cut) = 0, held to the run (a near-vertical path puts it far away)
+      const double cut = std::clamp(-t0 / dt, -1.0, static_cast<double>(i1 - i0 + 1));
       if (dt > 0) {
         back0 = i0;
         back1 = std::min(i1, i0 + static_cast<int>(std::ceil(cut)) - 1);
