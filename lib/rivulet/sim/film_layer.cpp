@@ -251,12 +251,7 @@ FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y
       i = tile_end + 1;
     }
   }
-  total_units_ = total_units_ + laid - taken;
-  const double unit_m3 = kUnit_m * texel_area_m2();
-  out.taken_m3 = static_cast<double>(taken) * unit_m3;
-  out.taken_back_m3 = static_cast<double>(taken_back) * unit_m3;
-  out.laid_m3 = static_cast<double>(laid) * unit_m3;
-  return out;
+  return book(out, taken, taken_back, laid);
 }
 
 FilmLayer::Swept FilmLayer::pass_on_band(double x0, double y0, double x1, double y1,
@@ -304,6 +299,11 @@ FilmLayer::Swept FilmLayer::pass_on_band(double x0, double y0, double x1, double
     *crest += static_cast<Units>(owed);
     laid += owed;
   }
+  return book(out, taken, taken_back, laid);
+}
+
+FilmLayer::Swept FilmLayer::book(Swept out, std::uint64_t taken, std::uint64_t taken_back,
+                                 std::uint64_t laid) {
   total_units_ = total_units_ + laid - taken;
   const double unit_m3 = kUnit_m * texel_area_m2();
   out.taken_m3 = static_cast<double>(taken) * unit_m3;

@@ -130,6 +130,8 @@ class FilmLayer {
     const std::int32_t slot = dir_[tile_index(i, j)];
     return slot < 0 ? nullptr : tile_data(slot) + texel_in_tile(i, j);
   }
+  /// A sweep's units taken and laid booked into the running total, and into `out` as volumes.
+  Swept book(Swept out, std::uint64_t taken, std::uint64_t taken_back, std::uint64_t laid);
   /// The sum of the ridge's shares over the band in runs_ (ridge_weight).
   double ridge_weights(double to_ridge) const;
   std::int32_t allocate(std::size_t tile);
