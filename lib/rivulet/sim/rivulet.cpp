@@ -1,6 +1,7 @@
 // Duffy & Moffatt's thin rivulet and the onset of rivulets behind fed running drops (rivulet.h).
 #include "rivulet/sim/rivulet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,14 +9,18 @@
 
 namespace rivulet::sim {
 
-double rivulet_onset_section_m2(double speed_m_s, double sin_tilt, double theta_rad) {
+double rivulet_onset_section_m2(double speed_m_s, double sin_tilt, double theta_rad,
+                                double drop_width_m) {
   const double drive = 3.0 * kWaterDensity_kg_m3 * kGravity_m_s2 * sin_tilt * theta_rad;
   if (!(drive > 0)) return std::numeric_limits<double>::infinity();
-  return 35.0 * kWaterViscosity_Pa_s * speed_m_s / drive;
+  const double keeps_up = 35.0 * kWaterViscosity_Pa_s * speed_m_s / drive;
+  const double as_wide = theta_rad * drop_width_m * drop_width_m / 6.0;
+  return std::max(keeps_up, as_wide);
 }
 
-double rivulet_onset_flow_m3_s(double speed_m_s, double sin_tilt, double theta_rad) {
-  return rivulet_onset_section_m2(speed_m_s, sin_tilt, theta_rad) * speed_m_s;
+double rivulet_onset_flow_m3_s(double speed_m_s, double sin_tilt, double theta_rad,
+                               double drop_width_m) {
+  return rivulet_onset_section_m2(speed_m_s, sin_tilt, theta_rad, drop_width_m) * speed_m_s;
 }
 
 double rivulet_width_m(double section_m2, double theta_rad) {

@@ -12,24 +12,29 @@
 ///
 /// Onset (derived here from that law, after the picture of Snoeijer, Le Grand-Piteira, Limat,
 /// Stone & Eggers 2007, Phys. Fluids 19:042104, where above a second critical speed a rivulet
-/// comes out of a running drop's corner): a cornered drop running at U that is fed lambda of
-/// water per metre of its path, and passes it on behind, leaves a stripe of that cross-section.
-/// The stripe keeps up with the drop, so stays one rivulet with it, when its own flow is at
-/// least as fast, u(lambda) >= U:
-///   lambda >= lambda* = 35 eta U / (3 rho g sin(alpha) theta_r),
-///   i.e. a feed flow rate Q = lambda U >= Q* = 35 eta U^2 / (3 rho g sin(alpha) theta_r).
-/// Below it the water passed on strands behind the drop and breaks up (pearls, a trail). On a
-/// window (theta_r = 15 deg, vertical) a drop at 0.1 m/s needs Q* = 45 uL/s, and leaves a rivulet
-/// w = sqrt(6 lambda / theta_r) = 3.2 mm wide, 0.21 mm thick on its crest.
+/// comes out of a running drop's cusped tail instead of pearls): a drop whose tail is a cusp
+/// (past the pearling onset, pearling.h), running at U and fed lambda of water per metre of its
+/// path, passes it on behind it as one rivulet with it when
+///   - the stripe keeps up with the drop, its own flow at least as fast, u(lambda) >= U:
+///     lambda >= 35 eta U / (3 rho g sin(alpha) theta_r); and
+///   - the stripe that water makes is as wide as the drop's footprint W, so the drop has become
+///     the head of a stream rather than a drop with a thread behind it: lambda >= theta_r W^2/6.
+/// lambda* is the larger; the feed flow rate is Q = lambda U, so Q* = lambda* U. Below it the
+/// water strands behind the drop (pearls, a trail) or the drop keeps it and grows. On a window
+/// (theta_r = 15 deg, vertical) a drop at 0.1 m/s needs 45.5 uL/s by the first term, a rivulet
+/// 3.2 mm wide with a 0.21 mm crest; a 5 mm wide drop needs 1.09 uL per mm by the second.
 #pragma once
 
 namespace rivulet::sim {
 
 /// lambda* (m^2): the least water per metre of path that flows as fast as a drop at `speed_m_s`
-/// on a pane inclined at `sin_tilt` with edge angle `theta_rad` (infinite on a flat pane).
-double rivulet_onset_section_m2(double speed_m_s, double sin_tilt, double theta_rad);
+/// on a pane inclined at `sin_tilt` with edge angle `theta_rad` (infinite on a flat pane), and
+/// makes a stripe as wide as the drop's footprint `drop_width_m`.
+double rivulet_onset_section_m2(double speed_m_s, double sin_tilt, double theta_rad,
+                                double drop_width_m = 0);
 /// Q* = lambda* U (m^3/s): the feed flow rate above which that drop leaves a rivulet.
-double rivulet_onset_flow_m3_s(double speed_m_s, double sin_tilt, double theta_rad);
+double rivulet_onset_flow_m3_s(double speed_m_s, double sin_tilt, double theta_rad,
+                               double drop_width_m = 0);
 /// Width (m) of a rivulet of cross-section `section_m2` and edge angle `theta_rad`: sqrt(6 A /
 /// theta).
 double rivulet_width_m(double section_m2, double theta_rad);

@@ -360,14 +360,16 @@ void Simulation::update_shape(Droplet& d, const SurfaceProps& p, double a, doubl
 
 // The water per metre of path drop i is fed (the film it took up over its last substep, and the
 // small drops it swept up spread over its fading length), and the rivulet cross-section it
-// lays: that, once the drop is cornered and the feed reaches the onset of rivulet.h; else 0.
+// lays: that, once its tail is a cusp (past the pearling onset) and the feed reaches the onset
+// of rivulet.h for its own width; else 0.
 double Simulation::rivulet_section_m2(std::size_t i, double speed_m_s) const {
   const Droplet& d = state_.drops[i];
   if (!d.moving || !(speed_m_s > 0) || !(d.fed_m3 > 0 || d.took_m2 > 0)) return 0;
   const SurfaceProps& p = field_.at(d.x_m, d.y_m);
-  if (kWaterViscosity_Pa_s * speed_m_s / kWaterSurfaceTension_N_m <= p.shape.corner_ca) return 0;
+  if (speed_m_s <= p.pearl_speed_m_s) return 0;  // only a cusped tail passes water on
   const double section = d.took_m2 + d.fed_m3 / (kFeedDiameters * 2 * radius_[i]);
-  return section >= rivulet_onset_section_m2(speed_m_s, std::sin(tilt_rad_), p.receding_rad)
+  const double width = 2 * radius_[i] * footprint_half_width(d.shape);
+  return section >= rivulet_onset_section_m2(speed_m_s, std::sin(tilt_rad_), p.receding_rad, width)
              ? section
              : 0.0;
 }
