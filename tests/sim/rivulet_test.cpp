@@ -208,5 +208,43 @@ TEST(Rivulet, LaterDropsFollowIt) {
   EXPECT_LT(offset_after_run(true), 0.0015);
 }
 
+// A rivulet no drop feeds thins by evaporation; once its thickest texel in a film tile is below
+// surface.film_bead_um it dewets into a row of small drops along its line, one a tile (4 mm at
+// the default 0.5 mm texels), and its water is all accounted for.
+TEST(Rivulet, AThinningRivuletBeadsIntoARowOfDrops) {
+  SimParams p;
+  p.pane = {0.044, 0.1, 90, DropsSide::Far, 0.005};
+  p.surface.heterogeneity = 0;
+  p.environment.humidity = 0.5;
+  Simulation sim(p);
+  SimState state = sim.snapshot();
+  FilmLayer rivulet(p.pane.width_m, p.pane.height_m, p.surface.film_texel_m);
+  // 3 mm wide, 2.4 um on its crest, centred in a column of tiles (x = 20..24 mm)
+  rivulet.sweep_band(0.022, 0.094, 0.022, 0.006, 1.5e-3, 2.4e-6, 1.0, 1.5e-3);
+  const double laid_m3 = rivulet.volume_m3();
+  for (const FilmLayer::Tile& t : rivulet.tiles()) {
+    state.film_tiles.push_back(t.tile_col);
+    state.film_tiles.push_back(t.tile_row);
+    state.film_texels.insert(state.film_texels.end(), t.texels, t.texels + FilmLayer::kTileTexels);
+  }
+  sim.restore(state);
+  for (int f = 0; f < 2400 && sim.drops().empty(); ++f) sim.step_frame();
+  ASSERT_FALSE(sim.drops().empty());
+  std::vector<double> ys;
+  for (const Droplet& d : sim.drops()) {
+    EXPECT_NEAR(d.x_m, 0.022, 0.5e-3);  // on its line
+    ys.push_back(d.y_m);
+  }
+  std::sort(ys.begin(), ys.end());
+  EXPECT_GE(ys.size(), 18u);  // the 88 mm stripe spans 22 or 23 rows of tiles
+  EXPECT_LE(ys.size(), 23u);
+  for (std::size_t k = 1; k < ys.size(); ++k) EXPECT_NEAR(ys[k] - ys[k - 1], 4e-3, 1e-3) << k;
+  const WaterBudget& b = sim.budget();
+  double drops_m3 = 0;
+  for (const Droplet& d : sim.drops()) drops_m3 += d.volume_m3;
+  EXPECT_NEAR(drops_m3 + sim.film().volume_m3() + b.evaporated_m3 + b.removed_m3, laid_m3,
+              1e-6 * laid_m3);
+}
+
 }  // namespace
 }  // namespace rivulet::sim
