@@ -76,11 +76,18 @@ TEST(FilmLayer, WaterIsMovedNeverMadeOrLost) {
     in +=
         f.deposit_band(x, y, x + rng.uniform(-0.01, 0.01), y - rng.uniform(0.0, 0.01),
                        rng.uniform(0.0002, 0.003), rng.uniform(0.0, 1e-5), rng.uniform(0.0, 1e-9));
-    if (k % 3 == 0) {  // a drop's pass: takes what is there, leaves its own film
-      const FilmLayer::Swept s = f.sweep_band(x, y, x, y - 0.01, 0.001, rng.uniform(0.0, 2e-5),
-                                              rng.uniform(0.0, 1e-9), k % 2 == 0 ? 0.0008 : 0.0);
-      EXPECT_LE(s.laid_m3, 1e-9);
-      out += s.taken_m3 - s.laid_m3;
+    if (k % 3 == 0) {  // a drop's pass: takes what is there, leaves its own film or a rivulet
+      if (k % 2 == 0) {
+        const double extra = rng.uniform(0.0, 1e-9);
+        const FilmLayer::Swept s = f.pass_on_band(x, y, x, y - 0.01, 0.001, 0.0008, extra);
+        EXPECT_LE(s.laid_m3, s.taken_m3 + extra * (1 + 1e-12));
+        out += s.taken_m3 - s.laid_m3;
+      } else {
+        const FilmLayer::Swept s =
+            f.sweep_band(x, y, x, y - 0.01, 0.001, rng.uniform(0.0, 2e-5), rng.uniform(0.0, 1e-9));
+        EXPECT_LE(s.laid_m3, 1e-9);
+        out += s.taken_m3 - s.laid_m3;
+      }
     }
     if (k % 50 == 0) out += f.evaporate(2e-7);
   }

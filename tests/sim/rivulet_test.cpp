@@ -66,6 +66,17 @@ TEST(Rivulet, AtTheOnsetTheRivuletFlowsAsFastAsTheDrop) {
   EXPECT_NEAR(rivulet_width_m(rivulet_onset_section_m2(0.1, 1.0, theta, 5e-3), theta), 5e-3, 1e-12);
 }
 
+// Puts `film`'s tiles on `sim`'s glass (through its state, as a checkpoint would).
+void lay_film(Simulation& sim, const FilmLayer& film) {
+  SimState state = sim.snapshot();
+  for (const FilmLayer::Tile& t : film.tiles()) {
+    state.film_tiles.push_back(t.tile_col);
+    state.film_tiles.push_back(t.tile_row);
+    state.film_texels.insert(state.film_texels.end(), t.texels, t.texels + FilmLayer::kTileTexels);
+  }
+  sim.restore(state);
+}
+
 // A 20 uL drop runs down a window at its terminal speed U along a film stripe 4 mm wide laid
 // `feed` times lambda* / 4 mm thick, so it is fed that share of the onset per metre (lambda* for
 // U and the drop's own width, which the model gives it running on dry glass).
@@ -103,15 +114,9 @@ FedRun run_fed(double feed) {
   const double stripe_w = 4e-3, thickness = feed * out.onset_m2 / stripe_w;
   const SimParams p = window_with_a_running_drop(u);
   Simulation sim(p);
-  SimState state = sim.snapshot();
   FilmLayer stripe(p.pane.width_m, p.pane.height_m, p.surface.film_texel_m);
   stripe.deposit_band(0.02, 0.395, 0.02, 0.0, 0.5 * stripe_w, thickness, 1.0);  // from above it
-  for (const FilmLayer::Tile& t : stripe.tiles()) {
-    state.film_tiles.push_back(t.tile_col);
-    state.film_tiles.push_back(t.tile_row);
-    state.film_texels.insert(state.film_texels.end(), t.texels, t.texels + FilmLayer::kTileTexels);
-  }
-  sim.restore(state);
+  lay_film(sim, stripe);
   // run until the drop is below y = 0.1
   for (int f = 0; f < 200 && !sim.drops().empty(); ++f) {
     sim.step_frame();
@@ -185,18 +190,11 @@ double offset_after_run(bool with_rivulet) {
   p.drops = {{0.023, 0.385, 20e-9, 0, -u}};
   Simulation sim(p);
   if (with_rivulet) {
-    SimState state = sim.snapshot();
     FilmLayer rivulet(p.pane.width_m, p.pane.height_m, p.surface.film_texel_m);
     const double lambda = rivulet_onset_section_m2(u, 1.0, 15 * kDeg);
     const double half_w = 0.5 * rivulet_width_m(lambda, 15 * kDeg);
-    rivulet.sweep_band(0.02, 0.395, 0.02, 0.0, half_w, 15 * kDeg * half_w / 2, 1.0, half_w);
-    for (const FilmLayer::Tile& t : rivulet.tiles()) {
-      state.film_tiles.push_back(t.tile_col);
-      state.film_tiles.push_back(t.tile_row);
-      state.film_texels.insert(state.film_texels.end(), t.texels,
-                               t.texels + FilmLayer::kTileTexels);
-    }
-    sim.restore(state);
+    rivulet.pass_on_band(0.02, 0.395, 0.02, 0.0, half_w, half_w, lambda * 0.395);
+    lay_film(sim, rivulet);
   }
   for (int f = 0; f < 200 && sim.drops().front().y_m > 0.15; ++f) sim.step_frame();
   return std::abs(sim.drops().front().x_m - 0.02);
@@ -217,17 +215,12 @@ TEST(Rivulet, AThinningRivuletBeadsIntoARowOfDrops) {
   p.surface.heterogeneity = 0;
   p.environment.humidity = 0.5;
   Simulation sim(p);
-  SimState state = sim.snapshot();
   FilmLayer rivulet(p.pane.width_m, p.pane.height_m, p.surface.film_texel_m);
-  // 3 mm wide, 2.4 um on its crest, centred in a column of tiles (x = 20..24 mm)
-  rivulet.sweep_band(0.022, 0.094, 0.022, 0.006, 1.5e-3, 2.4e-6, 1.0, 1.5e-3);
+  // 3 mm wide, about 2.4 um on its crest (a section of 2/3 crest x width), centred in a column
+  // of tiles (x = 20..24 mm)
+  rivulet.pass_on_band(0.022, 0.094, 0.022, 0.006, 1.5e-3, 1.5e-3, 2.0 / 3 * 2.4e-6 * 3e-3 * 0.088);
   const double laid_m3 = rivulet.volume_m3();
-  for (const FilmLayer::Tile& t : rivulet.tiles()) {
-    state.film_tiles.push_back(t.tile_col);
-    state.film_tiles.push_back(t.tile_row);
-    state.film_texels.insert(state.film_texels.end(), t.texels, t.texels + FilmLayer::kTileTexels);
-  }
-  sim.restore(state);
+  lay_film(sim, rivulet);
   for (int f = 0; f < 2400 && sim.drops().empty(); ++f) sim.step_frame();
   ASSERT_FALSE(sim.drops().empty());
   std::vector<double> ys;

@@ -139,25 +139,15 @@ std::size_t FilmLayer::band_runs(double x0, double y0, double x1, double y1, dou
   for_band(bx, by, x1, y1, half_width_m, [&](int j, int i0, int i1) {
     // offset across the band, s = ry ux - rx uy, over the half-width, at texel i0 and per texel
     const double rx = (i0 + 0.5) * texel_m_ - x0, ry = (j + 0.5) * texel_m_ - y0;
-    // along the path, t = rx ux + ry uy: the texels with t < 0 are the one begun back
+    // along the path, t = rx ux + ry uy = t0 + (i - i0) dt: the texels with t < 0, the one
+    // begun back, are a stretch at one end of the run (the start when dt >= 0, else the end)
     const double t0 = rx * ux + ry * uy, dt = ux * texel_m_;
-    int back0 = i1 + 1, back1 = i1;  // none
-    if (std::abs(dt) < 1e-300) {
-      if (t0 < 0) back0 = i0;
+    int back0 = i0, back1 = i0 - 1;  // none
+    if (dt >= 0) {
+      while (back1 < i1 && t0 + (back1 + 1 - i0) * dt < 0) ++back1;
     } else {
-      // t(i0 + cut) = 0, held to the run (a near-vertical path puts it far away)
-      const double cut = std::clamp(-t0 / dt, -1.0, static_cast<double>(i1 - i0 + 1));
-      if (dt > 0) {
-        back0 = i0;
-        back1 = std::min(i1, i0 + static_cast<int>(std::ceil(cut)) - 1);
-        while (back1 >= back0 && t0 + (back1 - i0) * dt >= 0) --back1;
-        while (back1 < i1 && t0 + (back1 + 1 - i0) * dt < 0) ++back1;
-      } else {
-        back1 = i1;
-        back0 = std::max(i0, i0 + static_cast<int>(std::floor(cut)) + 1);
-        while (back0 <= back1 && t0 + (back0 - i0) * dt >= 0) ++back0;
-        while (back0 > i0 && t0 + (back0 - 1 - i0) * dt < 0) --back0;
-      }
+      back0 = i1 + 1, back1 = i1;
+      while (back0 > i0 && t0 + (back0 - 1 - i0) * dt < 0) --back0;
     }
     runs_.push_back({j, i0, i1, (ry * ux - rx * uy) / half_width_m, -uy * texel_m_ / half_width_m,
                      back0, back1});
@@ -206,17 +196,13 @@ double ridge_weight(double s, double to_ridge) {
 
 FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y1,
                                        double half_width_m, double thickness_m,
-                                       double max_volume_m3, double ridge_half_width_m) {
+                                       double max_volume_m3) {
   Swept out;
   const std::size_t n = band_runs(x0, y0, x1, y1, half_width_m);
   if (n == 0) return out;
-  // the share of the peak each texel gets: 1, or 1 - (s / ridge half-width)^2 across a ridge
-  const bool ridge = ridge_half_width_m > 0;
-  const double to_ridge = ridge ? half_width_m / ridge_half_width_m : 0.0;
-  const double weights = ridge ? ridge_weights(to_ridge) : static_cast<double>(n);
   const double want = thickness_m > 0 ? thickness_m / kUnit_m : 0.0;
-  const double limit = max_volume_m3 > 0 && weights > 0
-                           ? max_volume_m3 / (weights * texel_area_m2() * kUnit_m)
+  const double limit = max_volume_m3 > 0
+                           ? max_volume_m3 / (static_cast<double>(n) * texel_area_m2() * kUnit_m)
                            : 0.0;
   // rounded down where the drop's water limits it, so never more than it holds
   const bool held = !(want < limit);
@@ -235,18 +221,10 @@ FilmLayer::Swept FilmLayer::sweep_band(double x0, double y0, double x1, double y
           taken_back += t[k - i];
         }
       }
-      if (t && !ridge) {  // one thickness: the loop the compiler vectorises
+      if (t) {  // one thickness: the loop the compiler vectorises
         for (int k = 0; k < count; ++k) taken += t[k];
         std::fill_n(t, count, flat);
         laid += static_cast<std::uint64_t>(flat) * static_cast<std::uint64_t>(count);
-      } else if (t) {
-        for (int k = 0; k < count; ++k) {
-          const double u = peak * ridge_weight(r.s0 + (i + k - r.i0) * r.ds, to_ridge);
-          const Units a = static_cast<Units>(held ? u : u + 0.5);
-          taken += t[k];
-          laid += a;
-          t[k] = a;
-        }
       }
       i = tile_end + 1;
     }

@@ -65,13 +65,11 @@ class FilmLayer {
   /// A drop's pass over the film in one visit to each texel: takes up the water of every texel
   /// whose centre lies in the band (begun a texel back, as deposit_band) and leaves a film
   /// `thickness_m` thick in its place, or thinner where that would lay more than
-  /// `max_volume_m3`. With a `ridge_half_width_m`, the film left is a rivulet's cross-section
-  /// instead (rivulet.h): `thickness_m` on the band's centre line, falling as a parabola to
-  /// nothing that far either side of it.
+  /// `max_volume_m3`.
   Swept sweep_band(double x0, double y0, double x1, double y1, double half_width_m,
-                   double thickness_m, double max_volume_m3, double ridge_half_width_m = 0);
+                   double thickness_m, double max_volume_m3);
   /// The pass of a drop at the head of a rivulet: takes up the water of the band as sweep_band,
-  /// then lays all of it, and `extra_m3` more, as a rivulet's parabolic cross-section
+  /// then lays all of it, and `extra_m3` more, as a rivulet's parabolic cross-section (rivulet.h)
   /// `ridge_half_width_m` either side of the band's centre line (so what it takes it passes on).
   Swept pass_on_band(double x0, double y0, double x1, double y1, double half_width_m,
                      double ridge_half_width_m, double extra_m3);

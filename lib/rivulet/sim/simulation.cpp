@@ -54,7 +54,8 @@ Simulation::Simulation(SimParams params, SimMaps maps)
   field_.fill_grid_affinity(grid_);
   dt_ = 1.0 / (params_.time.fps * params_.time.substeps);
   tilt_rad_ = params_.pane.tilt_deg * kDeg;
-  g_tangential_ = kGravity_m_s2 * std::sin(tilt_rad_);
+  sin_tilt_ = std::sin(tilt_rad_);
+  g_tangential_ = kGravity_m_s2 * sin_tilt_;
   if (std::abs(g_tangential_) < 1e-12) g_tangential_ = 0;
   evap_drive_ =
       evaporation_drive_kg_m_s(params_.environment.humidity, params_.environment.temperature_c);
@@ -263,8 +264,9 @@ void Simulation::settle(std::size_t i) {
     alive_[i] = 0;
     return;
   }
+  bool rivulet = false;
   if (flags & kPath) {
-    wet_path(i);
+    rivulet = wet_path(i);
     if (d.volume_m3 <= 0) {
       alive_[i] = 0;
       return;
@@ -272,12 +274,13 @@ void Simulation::settle(std::size_t i) {
     active_[i] = 1;
   }
   if ((flags & kMoved) || condense_per_drop_m3_ > 0) active_[i] = 1;  // moved or grew
-  shed(i);
+  shed(i, rivulet);
 }
 
 // Pearls, the art-direction split and the meander's next heading of running drop i (only a
-// running drop ever sheds water, and only behind it).
-void Simulation::shed(std::size_t i) {
+// running drop ever sheds water, and only behind it; a drop at the head of a rivulet passes its
+// water on through it, not as pearls).
+void Simulation::shed(std::size_t i, bool rivulet) {
   Droplet& d = state_.drops[i];
   if (!d.moving || !on_pane(d.x_m, d.y_m)) {
     d.bead_travel_m = 0;
@@ -287,8 +290,7 @@ void Simulation::shed(std::size_t i) {
   }
   const SurfaceProps& p = field_.at(d.x_m, d.y_m);
   const double speed = std::sqrt(d.vx_m_s * d.vx_m_s + d.vy_m_s * d.vy_m_s);
-  // a drop at the head of a rivulet passes its water on through it, not as pearls
-  if (speed > p.pearl_speed_m_s && rivulet_section_m2(i, speed) == 0) {
+  if (speed > p.pearl_speed_m_s && !rivulet) {
     d.bead_travel_m += speed * dt_;
     const double spacing = 2.0 * radius_[i];
     const double frac = params_.surface.bead_fraction;
@@ -358,40 +360,40 @@ void Simulation::update_shape(Droplet& d, const SurfaceProps& p, double a, doubl
   relax_toward(d.shape, target, dt_ / (tau + dt_));
 }
 
-// The water per metre of path drop i is fed (the film it took up over its last substep, and the
-// small drops it swept up spread over its fading length), and the rivulet cross-section it
-// lays: that, once its tail is a cusp (past the pearling onset) and the feed reaches the onset
-// of rivulet.h for its own width; else 0.
-double Simulation::rivulet_section_m2(std::size_t i, double speed_m_s) const {
-  const Droplet& d = state_.drops[i];
-  if (!d.moving || !(speed_m_s > 0) || !(d.fed_m3 > 0 || d.took_m2 > 0)) return 0;
-  const SurfaceProps& p = field_.at(d.x_m, d.y_m);
-  if (speed_m_s <= p.pearl_speed_m_s) return 0;  // only a cusped tail passes water on
-  const double section = d.took_m2 + d.fed_m3 / (kFeedDiameters * 2 * radius_[i]);
-  const double width = 2 * radius_[i] * footprint_half_width(d.shape);
-  return section >= rivulet_onset_section_m2(speed_m_s, std::sin(tilt_rad_), p.receding_rad, width)
-             ? section
-             : 0.0;
+// The water per metre of path drop d is fed (the film it took up over its last substep, and the
+// small drops it swept up spread over `feed_length_m`), and the rivulet cross-section it lays:
+// that, once its tail is a cusp (past the pearling onset) and the feed reaches the onset of
+// rivulet.h for its width; else 0.
+double Simulation::rivulet_section_m2(const Droplet& d, const SurfaceProps& p, double width_m,
+                                      double feed_length_m) const {
+  if (!d.moving || !(d.fed_m3 > 0 || d.took_m2 > 0)) return 0;
+  const double speed = std::hypot(d.vx_m_s, d.vy_m_s);
+  if (speed <= p.pearl_speed_m_s) return 0;  // only a cusped tail passes water on
+  const double section = d.took_m2 + d.fed_m3 / feed_length_m;
+  return section >= rivulet_onset_section_m2(speed, sin_tilt_, p.receding_rad, width_m) ? section
+                                                                                        : 0.0;
 }
 
 // Alg. 2 step 1 and thesis 9.2 on the fine film: drop i takes up the film its footprint sweeps
 // and lays Kaneda's remaining mass behind it, per unit length of its path, as wide as it is; or,
-// fed above the onset, the rivulet that water makes (rivulet.h).
-void Simulation::wet_path(std::size_t i) {
+// fed above the onset, the rivulet that water makes (rivulet.h). Returns whether it laid one.
+bool Simulation::wet_path(std::size_t i) {
   Droplet& d = state_.drops[i];
   const double x0 = x_prev_[i], y0 = y_prev_[i];
   const double length = std::hypot(d.x_m - x0, d.y_m - y0);
-  if (!(length > 0)) return;
+  if (!(length > 0)) return false;
   const double half_w = radius_[i] * footprint_half_width(d.shape);
-  const double section = rivulet_section_m2(i, std::hypot(d.vx_m_s, d.vy_m_s));
   // swept-up drops feed it over kFeedDiameters contact diameters of travel
-  const double fade = std::exp(-length / (kFeedDiameters * 2 * radius_[i]));
+  const double feed_length = kFeedDiameters * 2 * radius_[i];
+  const SurfaceProps& p = field_.at(d.x_m, d.y_m);
+  const double section = rivulet_section_m2(d, p, 2 * half_w, feed_length);
+  const double fade = std::exp(-length / feed_length);
   const double fed_now_m3 = d.fed_m3 * (1 - fade);
   d.fed_m3 *= fade;
   FilmLayer::Swept s;
   double band_half_w = half_w;
   if (section > 0) {
-    const double theta = field_.at(d.x_m, d.y_m).receding_rad;
+    const double theta = p.receding_rad;
     const double ridge_half_w = 0.5 * rivulet_width_m(section, theta);
     band_half_w = std::max(half_w, ridge_half_w);
     // it passes on all it takes up and what the drops it swept up feed it now
@@ -414,6 +416,7 @@ void Simulation::wet_path(std::size_t i) {
   // a whole number of texel rows makes steadier than a division by the path's length
   const double front_m2 = static_cast<double>(s.front_texels) * film_.texel_area_m2();
   d.took_m2 = front_m2 > 0 ? (s.taken_m3 - s.taken_back_m3) / front_m2 * 2 * band_half_w : 0.0;
+  return section > 0;
 }
 
 // A film tile that has thinned below surface.film_bead_um everywhere dewets: its water gathers

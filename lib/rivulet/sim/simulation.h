@@ -96,11 +96,12 @@ class Simulation {
   void add_raindrop(double x, double y, double diameter_m, std::uint64_t index);
   void substep(std::int64_t frame, int s);
   void update_drops(std::size_t begin, std::size_t end, double frame_time);
-  void wet_path(std::size_t i);
-  double rivulet_section_m2(std::size_t i, double speed_m_s) const;
+  bool wet_path(std::size_t i);
+  double rivulet_section_m2(const Droplet& d, const SurfaceProps& p, double width_m,
+                            double feed_length_m) const;
   void update_shape(Droplet& d, const SurfaceProps& p, double a, double speed);
   void bead_film();
-  void shed(std::size_t i);
+  void shed(std::size_t i, bool rivulet);
   void decide_heading(Droplet& d, double radius_m);
   double radius_of(double volume_m3, const SurfaceProps& p) const;
   void settle(std::size_t i);
@@ -120,7 +121,7 @@ class Simulation {
   SimState state_;
 
   double dt_ = 0;
-  double g_tangential_ = 0, tilt_rad_ = 0, evap_drive_ = 0, max_radius_m_ = 0;
+  double g_tangential_ = 0, tilt_rad_ = 0, sin_tilt_ = 0, evap_drive_ = 0, max_radius_m_ = 0;
   double puddle_scale_m_ = 0;  ///< puddle height over sin(theta/2); 0: none
   double max_steer_rad_ = 0;   ///< meander fan half-width, atan(surface.meander)
   double air_pane_x_m_s_ = 0, air_pane_y_m_s_ = 0;  ///< wind.air_m_s on the pane, in-pane
